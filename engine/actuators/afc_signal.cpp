@@ -26,10 +26,7 @@ double afc_signal(const ActuatorConfig& a, double psi) {
 }
 
 bool afc_signal_is_zero(const ActuatorConfig& a) {
-  if (a.kind == ActuatorKind::none) return true;
-  if (a.signal == ActuationSignal::square) return a.amplitude == 0.0;
-  return a.u2c == 0.0 && a.u2s == 0.0 && a.u3c == 0.0 && a.u3s == 0.0 && a.u4c == 0.0 && a.u4s == 0.0 &&
-         a.u5c == 0.0 && a.u5s == 0.0;
+  return a.kind == ActuatorKind::none || actuation_signal_is_zero(a);
 }
 
 double jet_momentum_coefficient(const ActuatorConfig& a, double mach, double u_cont) {

@@ -130,9 +130,16 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
   if (from && from->jacobian.rows() == prob.n && from->jacobian.cols() == prob.n &&
       from->jacobian.allFinite())
     J0 = &from->jacobian;
+  const bool hold = opt.hold_trim && from && from->trim_rad.allFinite();
   trim::TrimResult tr;
   try {
-    tr = trim::solve_trim(prob, q0, to, J0);
+    if (hold) {
+      tr.q = q0;
+      tr.converged = true;
+      if (J0) tr.jacobian = *J0;
+    } else {
+      tr = trim::solve_trim(prob, q0, to, J0);
+    }
   } catch (const TimeLimit&) {
     res.reason = "exceeded its time limit of " + std::to_string(limit) + " s (solver.max_case_seconds)";
     res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -157,6 +164,19 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
   res.rhs_evaluations += last.rhs_evaluations;
   res.periodic_change = last.last_change;
 
+  if (hold) {
+    // The residual of the held controls against this case's response: how far the actuation moved
+    // the rotor off trim.
+    if (windtunnel) {
+      tr.residual.resize(3);
+      tr.residual << (last.CT - cfg.flight.CW) / cfg.flight.CW, last.tip_flap_1c, last.tip_flap_1s;
+    } else {
+      tr.residual = trimeq::propulsive_residuals(m, mu, t, last.hub.mean);
+    }
+    tr.residual_norm = tr.residual.norm();
+    res.trim_residual = tr.residual;
+    res.trim_residual_norm = tr.residual_norm;
+  }
   res.converged = tr.converged && last.converged;
   if (!tr.converged)
     res.reason = "trim did not converge: " + tr.message + (failure.empty() ? "" : " (" + failure + ")");

@@ -25,6 +25,10 @@ struct CaseStart {
 struct CaseOptions {
   bool loads_map = false;          // keep the azimuth x station fields of the final revolution
   std::optional<CaseStart> start;  // none: the blade-element momentum guess and the rest state
+  // Hold the controls at start->trim_rad (an open-loop study at the baseline's trim, seed §6.3): no
+  // trim iterations, one periodic response; CaseResult::trim_residual then says how far the case is
+  // from trim. Ignored without a start whose trim vector is finite.
+  bool hold_trim = false;
 };
 
 CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt = {});

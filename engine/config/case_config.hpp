@@ -126,6 +126,21 @@ struct ActuatorConfig {
   double jet_power_full_kw = 3.6;  // jet power per blade at full strength, S (P ~ u^3)
 };
 
+// The actuation signal is zero at every azimuth: square wave at amplitude 0, or every harmonic
+// amplitude 0.
+inline bool actuation_signal_is_zero(const ActuatorConfig& a) {
+  if (a.signal == ActuationSignal::square) return a.amplitude == 0.0;
+  return a.u2c == 0.0 && a.u2s == 0.0 && a.u3c == 0.0 && a.u3s == 0.0 && a.u4c == 0.0 && a.u4s == 0.0 &&
+         a.u5c == 0.0 && a.u5s == 0.0;
+}
+
+// An actuator that changes nothing: none, or pulsed jets whose signal is zero (such a case is run as
+// the baseline, no ROM states at all, so bit for bit the same). Any other device is on (a microflap
+// keeps its static deflection).
+inline bool actuator_is_off(const ActuatorConfig& a) {
+  return a.kind == ActuatorKind::none || (a.kind == ActuatorKind::afc && actuation_signal_is_zero(a));
+}
+
 struct CaseConfig {
   RotorConfig rotor;
   BladeConfig blade;

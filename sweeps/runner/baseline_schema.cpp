@@ -7,13 +7,18 @@
 namespace rs::runner {
 namespace {
 
-// Dimension name for an axis key: the field name ("flight.mu" -> "mu") unless two axes share it.
+// Dimension name for an axis: a study's named axis as written ("actuator"), else the field name of
+// its key ("flight.mu" -> "mu") unless two axes share it.
+std::string field_of(const sweep::Axis& a) {
+  return !a.name.empty() ? a.name : a.key.substr(a.key.rfind('.') + 1);
+}
+
 std::vector<std::string> axis_dim_names(const sweep::Plan& plan) {
   std::vector<std::string> names;
   std::multiset<std::string> fields;
-  for (const auto& a : plan.spec.axes) fields.insert(a.key.substr(a.key.rfind('.') + 1));
+  for (const auto& a : plan.spec.axes) fields.insert(field_of(a));
   for (const auto& a : plan.spec.axes) {
-    std::string f = a.key.substr(a.key.rfind('.') + 1);
+    std::string f = field_of(a);
     if (fields.count(f) > 1) {
       f = a.key;
       for (char& c : f)
@@ -32,12 +37,10 @@ cube::Schema baseline_schema(const sweep::Plan& plan) {
   std::vector<cube::Dimension> axes;
   for (std::size_t k = 0; k < plan.spec.axes.size(); ++k) {
     const auto& a = plan.spec.axes[k];
-    axes.push_back({names[k],
-                    a.units,
-                    a.long_name.empty() ? a.key : a.long_name,
-                    grid ? a.values : std::vector<double>{},
-                    {},
-                    0});
+    const bool labelled = !a.labels.empty();  // a choice axis: its names are the coordinate
+    axes.push_back({names[k], a.units, a.long_name.empty() ? a.key : a.long_name,
+                    grid && !labelled ? a.values : std::vector<double>{},
+                    labelled ? a.labels : std::vector<std::string>{}, 0});
   }
   cube::Schema s =
       cube::rotor_sweep_schema(axes, grid ? std::nullopt : std::optional<std::size_t>(plan.size()),

@@ -21,7 +21,8 @@ void write_all(int fd, const std::string& line, const std::string& path) {
     }
     done += static_cast<std::size_t>(w);
   }
-  if (::fsync(fd) != 0) throw std::runtime_error("cannot sync journal '" + path + "': " + std::strerror(errno));
+  if (::fsync(fd) != 0)
+    throw std::runtime_error("cannot sync journal '" + path + "': " + std::strerror(errno));
 }
 
 // The value of "key": in a line this journal wrote (a fixed, flat layout).
@@ -40,7 +41,8 @@ std::string field(const std::string& line, const std::string& key) {
 
 }  // namespace
 
-Journal::Journal(Journal&& o) noexcept : path_(std::move(o.path_)), fd_(o.fd_), committed_(std::move(o.committed_)) {
+Journal::Journal(Journal&& o) noexcept
+    : path_(std::move(o.path_)), fd_(o.fd_), committed_(std::move(o.committed_)) {
   o.fd_ = -1;
 }
 

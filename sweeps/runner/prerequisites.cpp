@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "engine/case/run_case.hpp"
+#include "sweeps/runner/open_loop_schema.hpp"
 
 namespace rs::runner {
 namespace {
@@ -54,6 +55,8 @@ Outcome compute_case(const sweep::Plan& plan, std::size_t case_id, const std::sh
     o.wall_s = seconds_since(t0);
     return o;
   }
+  const bool open_loop = plan.spec.study == sweep::Study::open_loop;
+  if (open_loop) o.actuation = actuation_text(cfg.config.actuator);
   CaseOptions opt;
   if (!p->shared) {
     o.start = kStartDefaultGuess;
@@ -67,6 +70,14 @@ Outcome compute_case(const sweep::Plan& plan, std::size_t case_id, const std::sh
   } else if (p->error.empty()) {
     o.start = kStartFromPrerequisite;
     opt.start = CaseStart{p->result->trim_rad, p->result->trim_jacobian, p->result->periodic_state};
+    opt.hold_trim = open_loop && !plan.spec.retrim;
+  } else if (open_loop) {
+    o.start = kStartPrerequisiteFailed;
+    o.error = "not computed: its baseline (" + (p->key.empty() ? "the base case" : p->key) +
+              ", no actuator) " + (p->config.ok ? "failed: " : "is not a possible configuration: ") +
+              p->error;
+    o.wall_s = seconds_since(t0);
+    return o;
   } else {
     o.start = kStartPrerequisiteFailed;
     o.note = "started from the default guess: its prerequisite (" +

@@ -35,7 +35,8 @@ struct Outcome {
   int status = kStatusFailed;
   int start = kStartNone;  // where it started from (the case_start flag)
   std::string error;
-  std::string note;  // why it did not start from its prerequisite
+  std::string note;       // why it did not start from its prerequisite
+  std::string actuation;  // open loop: the case's actuation signal (open_loop_schema.hpp)
   double wall_s = 0.0;
   std::shared_ptr<const CaseResult> result;
   std::shared_ptr<Prerequisite> prerequisite;  // for the writer's count of what is left of it
@@ -43,7 +44,11 @@ struct Outcome {
 
 // One case of p. Not shared: run_case from the default guess. Shared: p's result itself when the
 // case's configuration is p's (no second solve), else run_case from p's trim, Jacobian and state, or,
-// when p failed, from the default guess with a note.
+// when p failed, from the default guess with a note. Open loop: from p's state at p's trim, held
+// unless the spec re-trims; a case whose baseline failed fails too (nothing to compare it with).
+//
+// Hold trim and its bits: a held case integrates from p's periodic state with p's controls, so it
+// is a function of its configuration and p's configuration, as the header above requires.
 Outcome compute_case(const sweep::Plan& plan, std::size_t case_id, const std::shared_ptr<Prerequisite>& p,
                      int retry);
 

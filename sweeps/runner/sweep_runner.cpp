@@ -20,6 +20,7 @@
 #include "rotorsweep/version.hpp"
 #include "sweeps/runner/baseline_schema.hpp"
 #include "sweeps/runner/journal.hpp"
+#include "sweeps/runner/open_loop_schema.hpp"
 #include "sweeps/runner/prerequisites.hpp"
 #include "sweeps/runner/progress.hpp"
 
@@ -77,6 +78,7 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
     throw std::invalid_argument("'" + opt.cube +
                                 "' already exists: use --resume to continue it, or remove it");
 
+  const bool open_loop = plan.spec.study == sweep::Study::open_loop;
   cube::Provenance prov;
   prov.config_toml = plan.spec.text;
   prov.cmdline = opt.cmdline;
@@ -89,9 +91,10 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
 
   Journal journal = continuing ? Journal::resume(journal_path, plan.fingerprint)
                                : Journal::create(journal_path, plan.fingerprint);
-  cube::CubeWriter writer = exists && continuing
-                                ? cube::CubeWriter::open(opt.cube)
-                                : cube::CubeWriter::create(opt.cube, baseline_schema(plan), prov);
+  cube::CubeWriter writer =
+      exists && continuing ? cube::CubeWriter::open(opt.cube)
+                           : cube::CubeWriter::create(
+                                 opt.cube, open_loop ? open_loop_schema(plan) : baseline_schema(plan), prov);
   if (writer.plan_fingerprint() != plan.fingerprint)
     throw std::invalid_argument("cannot resume: '" + opt.cube + "' was written for another plan");
   // The spec text is in /provenance/config_toml; the base configuration every point started from,
@@ -201,8 +204,10 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
   Sink sink(g, flow::serial, [&](const std::optional<Outcome>& o, Sink::output_ports_type& out) {
     if (o) {
       const auto w0 = std::chrono::steady_clock::now();
-      const CaseRecord rec =
+      CaseRecord rec =
           baseline_record(plan, o->point, o->status, o->result.get(), o->error, o->wall_s, o->start);
+      if (open_loop)
+        add_open_loop_record(rec, o->status, o->result.get(), o->prerequisite->result.get(), o->actuation);
       writer.write_case(o->point.index, rec.numeric, rec.strings);
       writer_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
       uncommitted.push_back({o->point.case_id, o->status, o->start, o->wall_s, o->error, o->note});

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <unordered_map>
 
+#include "engine/config/config_loader.hpp"
 #include "engine/config/config_registry.hpp"
 
 namespace rs::sweep {
@@ -11,11 +12,19 @@ bool is_flight_axis(const Axis& axis) {
   return axis.key.rfind("flight.", 0) == 0;
 }
 
+bool is_actuator_axis(const Axis& axis) {
+  return axis.key.rfind("actuator.", 0) == 0;
+}
+
+bool is_prerequisite_axis(const Plan& plan, const Axis& axis) {
+  return plan.spec.study == Study::open_loop ? !is_actuator_axis(axis) : is_flight_axis(axis);
+}
+
 std::string prerequisite_key(const Plan& plan, const CasePoint& point) {
   std::string key;
   const auto& axes = plan.spec.axes;
   for (std::size_t j = 0; j < axes.size(); ++j) {
-    if (!is_flight_axis(axes[j])) continue;
+    if (!is_prerequisite_axis(plan, axes[j])) continue;
     if (!key.empty()) key += ' ';
     key += axes[j].key;
     key += '=';
@@ -26,11 +35,20 @@ std::string prerequisite_key(const Plan& plan, const CasePoint& point) {
 
 Resolved resolve_prerequisite(const Plan& plan, const CasePoint& point) {
   std::vector<bool> apply;
-  for (const auto& a : plan.spec.axes) apply.push_back(is_flight_axis(a));
-  return resolve_some(plan, point, apply);
+  for (const auto& a : plan.spec.axes) apply.push_back(is_prerequisite_axis(plan, a));
+  Resolved r = resolve_some(plan, point, apply);
+  if (r.ok && plan.spec.study == Study::open_loop) {
+    r.config.actuator.kind = ActuatorKind::none;
+    r.toml = to_toml(r.config, TomlStyle::compact);
+  }
+  return r;
 }
 
 bool is_own_prerequisite(const Plan& plan, const CasePoint& point) {
+  if (plan.spec.study == Study::open_loop) {
+    const Resolved r = resolve(plan, point);
+    return r.ok && actuator_is_off(r.config.actuator);
+  }
   const auto& axes = plan.spec.axes;
   for (std::size_t j = 0; j < axes.size(); ++j) {
     if (is_flight_axis(axes[j])) continue;
@@ -59,6 +77,7 @@ PrerequisiteGroups group_by_prerequisite(const Plan& plan, const std::vector<std
   constexpr std::uint32_t kNone = UINT32_MAX;
   std::vector<std::uint32_t> renumber(in_plan.size(), kNone);
   PrerequisiteGroups g;
+  g.every = plan.spec.study == Study::open_loop;
   std::vector<std::size_t> count;
   for (const std::size_t id : case_ids) {
     std::uint32_t& r = renumber[group_of[id]];

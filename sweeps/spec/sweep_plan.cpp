@@ -29,6 +29,7 @@ std::string hex(std::uint64_t h) {
 }
 
 std::string value_text(const Axis& a, double v) {
+  if (!a.labels.empty()) return a.labels.at(static_cast<std::size_t>(std::llround(v)));
   return a.integer ? std::to_string(std::llround(v)) : rs::format_double(v);
 }
 
@@ -37,6 +38,7 @@ std::string canonical_text(const Plan& plan) {
   std::ostringstream out;
   out << "rotorsweep " << rs::kVersion << "\n";
   out << "study " << to_string(s.study) << "\n";
+  if (s.study == Study::open_loop) out << "retrim " << (s.retrim ? 1 : 0) << "\n";
   out << "sampling " << to_string(s.sampling);
   if (s.sampling == Sampling::lhs) out << " samples " << s.samples << " seed " << s.seed;
   if (s.sampling == Sampling::sobol) {
@@ -253,7 +255,9 @@ PlanEstimate estimate(const Plan& plan, int threads) {
               : plan.spec.threads > 0 ? plan.spec.threads
                                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   e.seconds_per_case = kSecondsPerTrimmedCase;
-  e.seconds_per_dependent_case = kSecondsPerCaseFromPrerequisite;
+  e.seconds_per_dependent_case = plan.spec.study != Study::open_loop ? kSecondsPerCaseFromPrerequisite
+                                 : plan.spec.retrim                  ? kSecondsPerTrimmedCase
+                                                                     : kSecondsPerHeldCase;
   e.core_seconds = e.seconds_per_case * static_cast<double>(e.trims) +
                    e.seconds_per_dependent_case * static_cast<double>(e.from_prerequisite);
   // A case waits for its prerequisite: no sweep is shorter than one trim plus one case from it.
@@ -272,7 +276,14 @@ std::string describe_plan(const Plan& plan) {
   const PlanEstimate e = estimate(plan);
   std::ostringstream out;
   out << "sweep " << s.name << " (" << s.path << ")\n";
-  out << "study: " << to_string(s.study) << " (one trimmed case per point)\n";
+  const bool open_loop = s.study == Study::open_loop;
+  out << "study: " << to_string(s.study)
+      << (open_loop
+              ? s.retrim ? " (actuated cases re-trimmed, against the trimmed baseline of their configuration)"
+                         : " (actuated cases at the trim of their baseline: the same configuration without "
+                           "the actuator, trimmed)"
+              : " (one trimmed case per point)")
+      << "\n";
   out << "sampling: " << to_string(s.sampling);
   if (s.method_name != to_string(s.sampling)) out << " (as " << s.method_name << ")";
   switch (s.sampling) {
@@ -314,19 +325,28 @@ std::string describe_plan(const Plan& plan) {
   }
   out << "base: preset " << s.preset;
   for (const auto& b : s.base_sets) out << ", " << b;
-  out << "\nshared prerequisites: " << e.prerequisites << " of " << e.flight_conditions
-      << " distinct flight condition" << (e.flight_conditions == 1 ? "" : "s")
-      << " (the flight.* axis values at the base configuration) " << (e.prerequisites == 1 ? "is" : "are")
-      << " shared by several cases and trimmed once; " << e.from_prerequisite << " case"
-      << (e.from_prerequisite == 1 ? " starts" : "s start") << " from one (its trim, Jacobian and state), "
-      << e.cases - e.from_prerequisite << " from the default guess\n";
+  if (open_loop) {
+    out << "\nbaselines: " << e.prerequisites
+        << " (the configurations without the actuator), each trimmed once; " << e.from_prerequisite << " case"
+        << (e.from_prerequisite == 1 ? " starts" : "s start") << " from its baseline's state"
+        << (s.retrim ? ", trim and Jacobian" : " at its trim") << ", " << e.cases - e.from_prerequisite
+        << " with the actuator off " << (e.cases - e.from_prerequisite == 1 ? "is" : "are")
+        << " a baseline\n";
+  } else {
+    out << "\nshared prerequisites: " << e.prerequisites << " of " << e.flight_conditions
+        << " distinct flight condition" << (e.flight_conditions == 1 ? "" : "s")
+        << " (the flight.* axis values at the base configuration) " << (e.prerequisites == 1 ? "is" : "are")
+        << " shared by several cases and trimmed once; " << e.from_prerequisite << " case"
+        << (e.from_prerequisite == 1 ? " starts" : "s start") << " from one (its trim, Jacobian and state), "
+        << e.cases - e.from_prerequisite << " from the default guess\n";
+  }
   char buf[160];
   std::snprintf(buf, sizeof buf, "%.2g", e.seconds_per_case);
   out << "estimated run time: " << e.trims << " trim" << (e.trims == 1 ? "" : "s")
       << " from the default guess x ~" << buf << " s";
   std::snprintf(buf, sizeof buf, "%.2g", e.seconds_per_dependent_case);
-  out << " + " << e.from_prerequisite << " from a prerequisite x ~" << buf
-      << " s, per core (assumed) = " << human_seconds(e.core_seconds) << " of CPU; ~"
+  out << " + " << e.from_prerequisite << (open_loop ? " from a baseline x ~" : " from a prerequisite x ~")
+      << buf << " s, per core (assumed) = " << human_seconds(e.core_seconds) << " of CPU; ~"
       << human_seconds(e.wall_seconds) << " on " << e.threads << " thread" << (e.threads == 1 ? "" : "s")
       << "\n";
   out << "cube size: ~" << human_bytes(e.cube_bytes) << " uncompressed (assumed ~"

@@ -92,7 +92,6 @@ std::string join(const std::vector<std::string_view>& words) {
   return out;
 }
 
-
 std::optional<double> number(const toml::node& n) {
   if (const auto* i = n.as_integer()) return static_cast<double>(i->get());
   if (const auto* f = n.as_floating_point()) return f->get();
@@ -124,9 +123,24 @@ std::string unknown_key_message(const std::string& name) {
   return "unknown key '" + name + "'";
 }
 
-// Named study axes (not configuration keys): none for the baseline study.
-bool is_study_axis(Study, std::string_view) {
-  return false;
+// Named study axes (docs/sweep-spec.md): open_loop's short names for its [actuator] keys. "actuator"
+// chooses the device (actuator.kind); the others are numeric.
+struct NamedAxis {
+  std::string_view name, key;
+};
+constexpr NamedAxis kOpenLoopAxes[] = {
+    {"harmonic", "actuator.harmonic"},
+    {"phase_offset_deg", "actuator.phase_offset_deg"},
+    {"amplitude", "actuator.amplitude"},
+    {"actuator", "actuator.kind"},
+};
+
+// The configuration key a study's named axis stands for; empty when the name is not one.
+std::string_view study_axis_key(Study study, std::string_view name) {
+  if (study != Study::open_loop) return {};
+  for (const auto& a : kOpenLoopAxes)
+    if (a.name == name) return a.key;
+  return {};
 }
 
 struct MethodName {
@@ -424,6 +438,47 @@ std::string short_description(std::string_view d) {
   return std::string(d.substr(0, d.find(';')));
 }
 
+// A choice axis (open_loop's "actuator = [\"afc\", \"microflap\"]"): distinct names of the key's
+// choices, on a grid only (the cube holds it as a dimension of labels).
+std::optional<std::vector<std::string>> read_choices(const std::string& name, const rs::KeyInfo& info,
+                                                     const toml::node& n, Sampling sampling,
+                                                     Problems& problems) {
+  const auto* arr = n.as_array();
+  if (sampling != Sampling::grid) {
+    problems.add(n.source(), name + " chooses among names: such an axis needs grid sampling");
+    return std::nullopt;
+  }
+  if (!arr || arr->empty()) {
+    problems.add(n.source(), name + ": expected a list of names such as [\"" +
+                                 std::string(info.choices.empty() ? "" : info.choices.back()) + "\"], got " +
+                                 rs::toml_noun(n));
+    return std::nullopt;
+  }
+  std::vector<std::string> labels;
+  bool ok = true;
+  for (const auto& e : *arr) {
+    const auto* str = e.as_string();
+    if (!str) {
+      problems.add(e.source(), name + ": expected names, got " + rs::toml_noun(e));
+      ok = false;
+      continue;
+    }
+    const std::string v = str->get();
+    if (std::ranges::find(info.choices, std::string_view(v)) == info.choices.end()) {
+      problems.add(e.source(), name + ": unknown choice '" + v + "'" + suggestion(v, info.choices) +
+                                   "; the choices are: " + join(info.choices));
+      ok = false;
+    } else if (std::ranges::find(labels, v) != labels.end()) {
+      problems.add(e.source(), name + ": '" + v + "' appears twice");
+      ok = false;
+    } else {
+      labels.push_back(v);
+    }
+  }
+  if (!ok) return std::nullopt;
+  return labels;
+}
+
 // list sampling from a CSV file: a header of axis keys, then one row per case.
 void read_list_file(SweepSpec& spec, Study study, Problems& problems, const toml::node& where) {
   std::ifstream in(spec.list_file);
@@ -457,9 +512,12 @@ void read_list_file(SweepSpec& spec, Study study, Problems& problems, const toml
     if (!header) {
       header = true;
       for (const auto& name : cells) {
-        if (is_study_axis(study, name)) continue;
-        const rs::KeyInfo* info = rs::find_key(name);
-        if (!info) {
+        const std::string_view alias = study_axis_key(study, name);
+        const std::string key = alias.empty() ? name : std::string(alias);
+        const rs::KeyInfo* info = rs::find_key(key);
+        if (info && info->type == rs::KeyType::enumeration) {
+          err(name + " chooses among names: such an axis needs grid sampling (a list under [axes])");
+        } else if (!info) {
           err(unknown_key_message(name));
         } else if (info->type != rs::KeyType::real && info->type != rs::KeyType::integer &&
                    info->type != rs::KeyType::optional_real) {
@@ -467,14 +525,15 @@ void read_list_file(SweepSpec& spec, Study study, Problems& problems, const toml
               " key; a sweep axis must be numeric");
         } else {
           for (const auto& a : spec.axes) {
-            if (a.key == name) err("column " + name + " appears twice");
+            if (a.key == key) err("column " + name + " appears twice");
           }
-          spec.axes.push_back({name,
-                               std::string(info->unit),
-                               short_description(info->description),
-                               {},
-                               info->type == rs::KeyType::integer,
-                               0});
+          Axis a;
+          a.key = key;
+          a.name = alias.empty() ? std::string{} : name;
+          a.units = std::string(info->unit);
+          a.long_name = short_description(info->description);
+          a.integer = info->type == rs::KeyType::integer;
+          spec.axes.push_back(std::move(a));
         }
       }
       if (spec.axes.size() != cells.size()) return;
@@ -514,6 +573,8 @@ std::string_view to_string(Study study) {
   switch (study) {
     case Study::baseline:
       return "baseline";
+    case Study::open_loop:
+      return "open_loop";
   }
   return "?";
 }
@@ -551,8 +612,8 @@ SweepSpec load_sweep_spec(const std::string& path) {
     const toml::node* n = doc.get(name);
     if (!n) return nullptr;
     if (const auto* t = n->as_table()) return t;
-    problems.add(n->source(),
-                 "'" + std::string(name) + "' must be a table [" + std::string(name) + "], got " + rs::toml_noun(*n));
+    problems.add(n->source(), "'" + std::string(name) + "' must be a table [" + std::string(name) +
+                                  "], got " + rs::toml_noun(*n));
     return nullptr;
   };
   const toml::table* sweep = section("sweep");
@@ -564,25 +625,33 @@ SweepSpec load_sweep_spec(const std::string& path) {
   spec.name = std::filesystem::path(path).stem().string();
   spec.study_name = "baseline";
   if (sweep) {
-    check_keys(*sweep, "sweep", {"name", "study", "output", "threads"}, problems);
+    check_keys(*sweep, "sweep", {"name", "study", "output", "threads", "retrim"}, problems);
     if (const auto* s = typed<std::string>(*sweep, "sweep", "name", "a string", problems))
       spec.name = s->get();
     if (const auto* s = typed<std::string>(*sweep, "sweep", "output", "a string", problems))
       spec.output = s->get();
     if (const auto* s = typed<std::string>(*sweep, "sweep", "study", "a string", problems)) {
       spec.study_name = s->get();
-      const std::vector<std::string_view> later = {"open_loop", "sensitivity", "closed_loop"};
+      const std::vector<std::string_view> later = {"sensitivity", "closed_loop"};
       if (spec.study_name == "baseline") {
         spec.study = Study::baseline;
+      } else if (spec.study_name == "open_loop") {
+        spec.study = Study::open_loop;
       } else if (std::ranges::find(later, spec.study_name) != later.end()) {
         problems.add(s->source(), "sweep.study = \"" + spec.study_name +
-                                      "\" is not implemented yet; the studies are: baseline");
+                                      "\" is not implemented yet; the studies are: baseline, open_loop");
       } else {
         problems.add(s->source(), "sweep.study: unknown study '" + spec.study_name + "'" +
                                       suggestion(spec.study_name,
                                                  {"baseline", "open_loop", "sensitivity", "closed_loop"}) +
-                                      "; the studies are: baseline");
+                                      "; the studies are: baseline, open_loop");
       }
+    }
+    if (const auto* b = typed<bool>(*sweep, "sweep", "retrim", "true or false", problems)) {
+      if (spec.study != Study::open_loop)
+        problems.add(b->source(),
+                     "sweep.retrim belongs to study = \"open_loop\" (it re-trims actuated cases)");
+      spec.retrim = b->get();
     }
     if (const auto* i = typed<std::int64_t>(*sweep, "sweep", "threads", "an integer", problems)) {
       if (i->get() < 0 || i->get() > 4096) {
@@ -703,7 +772,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
     for (auto&& [key, node] : *axes) {
       const std::string name(key.str());
       const auto* group = node.as_table();
-      if (name.find('.') == std::string::npos && group && !is_study_axis(spec.study, name) &&
+      if (name.find('.') == std::string::npos && group &&
           std::ranges::any_of(rs::config_tables(), [&](const rs::TableInfo& t) { return t.name == name; })) {
         for (auto&& [k, v] : *group) raw.push_back({name + "." + std::string(k.str()), &k, &v});
       } else {
@@ -722,9 +791,28 @@ SweepSpec load_sweep_spec(const std::string& path) {
       problems.add(r.key->source(), "axis " + r.name + " is declared twice");
       continue;
     }
-    const rs::KeyInfo* info = rs::find_key(r.name);
+    const std::string_view alias = study_axis_key(spec.study, r.name);
+    const std::string key = alias.empty() ? r.name : std::string(alias);
+    if (!alias.empty() && std::ranges::any_of(spec.axes, [&](const Axis& a) { return a.key == key; })) {
+      problems.add(r.key->source(), "axis " + r.name + " is " + key + ", which is declared already");
+      continue;
+    }
+    const rs::KeyInfo* info = rs::find_key(key);
     if (!info) {
       problems.add(r.key->source(), unknown_key_message(r.name));
+      continue;
+    }
+    if (info->type == rs::KeyType::enumeration && !alias.empty()) {
+      if (auto labels = read_choices(r.name, *info, *r.value, spec.sampling, problems)) {
+        Axis a;
+        a.key = key;
+        a.name = r.name;
+        a.long_name = "device (" + key + ")";
+        a.labels = std::move(*labels);
+        a.line = static_cast<int>(r.key->source().begin.line);
+        for (std::size_t k = 0; k < a.labels.size(); ++k) a.values.push_back(static_cast<double>(k));
+        spec.axes.push_back(std::move(a));
+      }
       continue;
     }
     if (info->type != rs::KeyType::real && info->type != rs::KeyType::integer &&
@@ -733,10 +821,16 @@ SweepSpec load_sweep_spec(const std::string& path) {
                                         " key; a sweep axis must be a numeric (int or double) key");
       continue;
     }
-    if (auto values = reader.read(r.name, *info, *r.value)) {
-      spec.axes.push_back({r.name, std::string(info->unit), short_description(info->description),
-                           std::move(*values), info->type == rs::KeyType::integer,
-                           static_cast<int>(r.key->source().begin.line)});
+    if (auto values = reader.read(key, *info, *r.value)) {
+      Axis a;
+      a.key = key;
+      a.name = alias.empty() ? std::string{} : r.name;
+      a.units = std::string(info->unit);
+      a.long_name = short_description(info->description);
+      a.values = std::move(*values);
+      a.integer = info->type == rs::KeyType::integer;
+      a.line = static_cast<int>(r.key->source().begin.line);
+      spec.axes.push_back(std::move(a));
     }
   }
 

@@ -13,7 +13,9 @@
 
 namespace rs::sweep {
 
-enum class Study { baseline };  // later: open_loop, sensitivity, closed_loop
+// baseline: trimmed cases; open_loop: actuated cases against the trimmed baseline of their
+// configuration (seed §6.3, docs/sweep-spec.md "Open-loop studies"). Later: sensitivity, closed_loop.
+enum class Study { baseline, open_loop };
 enum class Sampling { grid, list, lhs, sobol, centered };
 
 std::string_view to_string(Study study);
@@ -21,19 +23,23 @@ std::string_view to_string(Sampling sampling);
 
 struct Axis {
   std::string key;               // dotted config key, e.g. "flight.mu"
+  std::string name;              // a study's named axis as written ("harmonic", "actuator"); else empty
   std::string units, long_name;  // from the config registry (find_key)
   // grid: the values in declared order; list: the column of the design (one value per case);
   // centered: the 2 s + 1 values centre - s step ... centre + s step, ascending (centre in the middle);
   // lhs/sobol: {lo, hi} bounds.
   std::vector<double> values;
   bool integer = false;  // an integer key (rotor.blades): values are whole numbers
-  int line = 0;          // where the axis was declared (0 for columns of a list file)
+  // A choice axis (open_loop's "actuator"): values are 0, 1, ... indexing these choices. Grid only.
+  std::vector<std::string> labels;
+  int line = 0;  // where the axis was declared (0 for columns of a list file)
 };
 
 struct SweepSpec {
   std::string path, name, study_name, output;
   Study study = Study::baseline;
-  int threads = 0;  // 0: all hardware threads
+  bool retrim = false;  // open_loop: trim every actuated case again (default: hold the baseline's trim)
+  int threads = 0;      // 0: all hardware threads
   std::string preset = "bo105";
   std::vector<std::string> base_sets;  // [base] as "table.key=value" assignments (apply with rs::apply_set)
   std::vector<Axis> axes;              // in declaration order
@@ -115,6 +121,11 @@ inline constexpr double kSecondsPerTrimmedCase = 0.6;  // per core, a trimmed ba
 // state): about 40 % of a trim from the default guess for blade and aero axes at the default rotor and
 // tolerances (docs/sweep-spec.md).
 inline constexpr double kSecondsPerCaseFromPrerequisite = 0.25;
+// Per core, an open-loop case held at its baseline's trim: ~17 revolutions to the new periodic
+// response at ~16 ms each with the jets' square wave (their switches shorten CVODE's steps), at mu = 0.3
+// and the default tolerances (bench/sweep/open_loop_fig6_3 in scripts/bench). A re-trimmed one is
+// assumed to cost a trim (kSecondsPerTrimmedCase).
+inline constexpr double kSecondsPerHeldCase = 0.3;
 PlanEstimate estimate(const Plan& plan, int threads = 0);
 
 // What `rotorsweep plan SPEC` prints: case count, axes, shared prerequisites, estimated run time and

@@ -149,3 +149,46 @@ TEST(Prerequisites, PlanPrintsWhatTheRunnerDoes) {
 
 }  // namespace
 }  // namespace rs::sweep
+
+namespace rs::sweep {
+namespace {
+
+// Open loop: the prerequisite of a case is its configuration without the actuator, so cases that
+// differ only in actuation share one, and a configuration axis (here the torsion frequency) gives
+// each of its values its own baseline. Reference: the configurations written out by hand.
+const char* kOpenLoop =
+    "[sweep]\nstudy = \"open_loop\"\n[base]\nactuator.kind = \"afc\"\n[axes]\n"
+    "blade.torsion_frequency = [4.0, 3.17]\nharmonic = [3, 4]\namplitude = [0, 0.5]\n";
+
+TEST(OpenLoopPrerequisites, TheBaselineIsTheCaseWithoutItsActuator) {
+  const Plan p = plan_of(kOpenLoop, "ol_prereq.toml");
+  const auto g = group_by_prerequisite(p, all_ids(p));
+  // Row-major (torsion, harmonic, amplitude): cases 0-3 have torsion 4.0, cases 4-7 have 3.17.
+  EXPECT_EQ(as_lists(g), (std::vector<std::vector<std::size_t>>{{0, 1, 2, 3}, {4, 5, 6, 7}}));
+  EXPECT_EQ(prerequisite_key(p, point(p, 5)), "blade.torsion_frequency=3.17");
+  const Resolved base = resolve_prerequisite(p, point(p, 5));
+  ASSERT_TRUE(base.ok) << base.error;
+  EXPECT_EQ(base.config.actuator.kind, ActuatorKind::none);
+  EXPECT_EQ(base.config.blade.torsion_frequency, 3.17);
+  // The baseline is computed even for a group of one case: it is what the changes are measured against.
+  const auto one = group_by_prerequisite(plan_of("[sweep]\nstudy = \"open_loop\"\n[base]\nactuator.kind = "
+                                                 "\"afc\"\n[axes]\nharmonic = [4]\n",
+                                                 "ol_one.toml"),
+                                         {0});
+  EXPECT_TRUE(one.shared(0));
+}
+
+TEST(OpenLoopPrerequisites, ZeroAmplitudeIsItsOwnBaseline) {
+  const Plan p = plan_of(kOpenLoop, "ol_own.toml");
+  // amplitude 0 (even ids) is no actuator: the case is its baseline, bit for bit (dynamics_afc tests).
+  for (std::size_t id = 0; id < p.size(); ++id)
+    EXPECT_EQ(is_own_prerequisite(p, point(p, id)), id % 2 == 0) << id;
+  const Resolved own = resolve(p, point(p, 0));
+  const Resolved base = resolve_prerequisite(p, point(p, 0));
+  EXPECT_TRUE(actuator_is_off(own.config.actuator));
+  EXPECT_FALSE(actuator_is_off(resolve(p, point(p, 1)).config.actuator));
+  EXPECT_EQ(base.config.blade.torsion_frequency, own.config.blade.torsion_frequency);
+}
+
+}  // namespace
+}  // namespace rs::sweep

@@ -175,7 +175,8 @@ TEST(SweepSpecErrors, UnknownSamplingMethod) {
 }
 
 TEST(SweepSpecErrors, OtherMistakes) {
-  expect_error("[sweep]\nstudy = \"open_loop\"\n[axes]\nflight.mu = [0.2]\n", 2, "not implemented yet");
+  expect_error("[sweep]\nstudy = \"closed_loop\"\n[axes]\nflight.mu = [0.2]\n", 2, "not implemented yet");
+  expect_error("[sweep]\nretrim = true\n[axes]\nflight.mu = [0.2]\n", 2, "belongs to study = \"open_loop\"");
   expect_error("[sweep]\nstudy = \"baselin\"\n[axes]\nflight.mu = [0.2]\n", 2, "(did you mean 'baseline'?)");
   expect_error("[swep]\nname = \"x\"\n[axes]\nflight.mu = [0.2]\n", 1, "(did you mean 'sweep'?)");
   expect_error("[sweep]\nthreds = 2\n[axes]\nflight.mu = [0.2]\n", 2,
@@ -234,6 +235,78 @@ TEST(SweepSpecErrors, BadCsv) {
   write("bad.csv", "flight.mu\n0.2\nabc\n");
   msg = error_of("l.toml", "[sampling]\nmethod = \"list\"\nfile = \"bad.csv\"\n");
   EXPECT_EQ(msg.rfind(csv + ":3:", 0), 0u) << msg;
+}
+
+}  // namespace
+}  // namespace rs::sweep
+
+namespace rs::sweep {
+namespace {
+
+// Open-loop studies (docs/sweep-spec.md): the named axes are aliases of [actuator] keys, "actuator"
+// a choice among the registry's actuator.kind names. References: the aliases the issue names and the
+// registry's own key names and choices.
+TEST(OpenLoopSpec, NamedAxesAreActuatorKeys) {
+  const auto path = write("ol.toml", R"(
+[sweep]
+study = "open_loop"
+retrim = true
+[base]
+actuator.kind = "afc"
+[axes]
+actuator = ["afc", "none"]
+harmonic = [3, 4]
+phase_offset_deg = {start = 0, stop = 90, step = 45}
+amplitude = [0.25, 0.5]
+flight.mu = [0.3]
+)");
+  const Plan p = make_plan(load_sweep_spec(path));
+  ASSERT_EQ(p.spec.axes.size(), 5u);
+  EXPECT_EQ(p.spec.study, Study::open_loop);
+  EXPECT_TRUE(p.spec.retrim);
+  EXPECT_EQ(p.spec.axes[0].key, "actuator.kind");
+  EXPECT_EQ(p.spec.axes[0].labels, (std::vector<std::string>{"afc", "none"}));
+  EXPECT_EQ(p.spec.axes[1].key, "actuator.harmonic");
+  EXPECT_TRUE(p.spec.axes[1].integer);
+  EXPECT_EQ(p.spec.axes[2].key, "actuator.phase_offset_deg");
+  EXPECT_EQ(p.spec.axes[2].name, "phase_offset_deg");
+  EXPECT_EQ(p.spec.axes[3].key, "actuator.amplitude");
+  EXPECT_TRUE(p.spec.axes[4].name.empty());
+  EXPECT_EQ(p.size(), 2u * 2u * 3u * 2u);
+  // Case 0 is (afc, 3, 0, 0.25, 0.3); the last (none, 4, 90, 0.5, 0.3), row-major.
+  const Resolved first = resolve(p, point(p, 0));
+  ASSERT_TRUE(first.ok) << first.error;
+  EXPECT_EQ(first.config.actuator.kind, ActuatorKind::afc);
+  EXPECT_EQ(first.config.actuator.harmonic, 3);
+  EXPECT_EQ(first.config.actuator.amplitude, 0.25);
+  const Resolved last = resolve(p, point(p, p.size() - 1));
+  ASSERT_TRUE(last.ok) << last.error;
+  EXPECT_EQ(last.config.actuator.kind, ActuatorKind::none);
+  EXPECT_EQ(last.config.actuator.phase_offset_deg, 90.0);
+  // The same names in a baseline study are not axes.
+  EXPECT_NE(error_of("bl.toml", "[axes]\nharmonic = [3, 4]\n").find("unknown key 'harmonic'"),
+            std::string::npos);
+}
+
+TEST(OpenLoopSpec, RetrimEntersTheFingerprint) {
+  const std::string body = "[base]\nactuator.kind = \"afc\"\n[axes]\nharmonic = [4]\n";
+  const Plan hold = make_plan(load_sweep_spec(write("h.toml", "[sweep]\nstudy = \"open_loop\"\n" + body)));
+  const Plan again =
+      make_plan(load_sweep_spec(write("r.toml", "[sweep]\nstudy = \"open_loop\"\nretrim = true\n" + body)));
+  EXPECT_NE(hold.fingerprint, again.fingerprint);
+}
+
+TEST(OpenLoopSpecErrors, BadNamedAxes) {
+  const std::string head = "[sweep]\nstudy = \"open_loop\"\n[axes]\n";
+  expect_error(head + "actuator = [\"afx\"]\n", 4, "unknown choice 'afx' (did you mean 'afc'?)");
+  expect_error(head + "actuator = [\"afc\", \"afc\"]\n", 4, "'afc' appears twice");
+  expect_error(head + "actuator = [1]\n", 4, "expected names, got an integer");
+  expect_error(head + "harmonic = [4]\nactuator.harmonic = [3]\n", 5, "declared");
+  expect_error(head + "harmonic = [4, 4.5]\n", 4, "is an integer key");
+  expect_error(
+      "[sweep]\nstudy = \"open_loop\"\n[sampling]\nmethod = \"lhs\"\nsamples = 4\n[axes]\n"
+      "actuator = [\"afc\"]\n",
+      7, "needs grid sampling");
 }
 
 }  // namespace
