@@ -7,9 +7,10 @@
 
 namespace rs::actuators {
 
-AfcModel::AfcModel(const ActuatorConfig& cfg, const std::vector<double>& station_r, double semichord,
+AfcModel::AfcModel(const CaseConfig& full, const std::vector<double>& station_r, double semichord,
                    double tip_speed)
-    : cfg_(cfg), b_(semichord), k_scale_(1.0 / tip_speed) {
+    : cfg_(full.actuator), b_(semichord), k_scale_(1.0 / tip_speed) {
+  const ActuatorConfig& cfg = full.actuator;
   if (cfg.kind != ActuatorKind::afc || afc_signal_is_zero(cfg)) return;
   // A station is actuated when it lies on the segment: with the default 19 stations, three of them
   // (0.12 R of span at a station spacing of ~0.04 R).
@@ -22,6 +23,7 @@ AfcModel::AfcModel(const ActuatorConfig& cfg, const std::vector<double>& station
                       std::to_string(hi) +
                       "] R holds no aerodynamic station; lengthen it or raise aero.stations");
   schedule_ = std::make_shared<const AfcSchedule>(AfcSchedule::load(cfg.afc_table));
+  command_ = JetCommand(full, *schedule_);
 }
 
 AfcEvaluator::AfcEvaluator(const AfcModel& m) : m_(&m) {
@@ -37,7 +39,7 @@ AfcEvaluator::AfcEvaluator(const AfcModel& m) : m_(&m) {
 
 void AfcEvaluator::prepare(double psi, const double* U, const double* mach, const double* alpha) {
   const int n = m_->count();
-  const JetInputs jets = jet_inputs(afc_signal(m_->config(), psi));
+  const JetInputs jets = jet_inputs(m_->command()(psi));
   AfcParams p;
   for (int j = 0; j < n; ++j) {
     const int i = m_->stations()[j];

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/actuators/afc_schedule.hpp"
+#include "engine/actuators/jet_command.hpp"
 #include "engine/config/case_config.hpp"
 #include "kernels/afc_rom.hpp"
 
@@ -19,10 +20,10 @@ namespace rs::actuators {
 class AfcModel {
  public:
   AfcModel() = default;  // no actuator
-  // station_r: r/R of every aerodynamic station; semichord b/R; tip_speed Omega R in m/s.
+  // cfg.actuator sets it up; station_r: r/R of every aerodynamic station; semichord b/R; tip_speed
+  // Omega R in m/s. The rest of cfg serves the discrete jets' modulator (rotor, speed of sound).
   // Throws rs::ConfigError when the segment holds no station or the table is bad.
-  AfcModel(const ActuatorConfig& cfg, const std::vector<double>& station_r, double semichord,
-           double tip_speed);
+  AfcModel(const CaseConfig& cfg, const std::vector<double>& station_r, double semichord, double tip_speed);
 
   bool active() const { return !stations_.empty(); }
   int count() const { return static_cast<int>(stations_.size()); }
@@ -30,6 +31,7 @@ class AfcModel {
   const std::vector<int>& stations() const { return stations_; }  // indices into the aero stations
   const ActuatorConfig& config() const { return cfg_; }
   const AfcSchedule& schedule() const { return *schedule_; }
+  const JetCommand& command() const { return command_; }  // u_cont(psi), continuous or discrete
   double semichord() const { return b_; }
   double gain_scale() const { return k_scale_; }  // 1 / (Omega R) in s/m
 
@@ -37,6 +39,7 @@ class AfcModel {
   ActuatorConfig cfg_;
   std::vector<int> stations_;
   std::shared_ptr<const AfcSchedule> schedule_;
+  JetCommand command_;
   double b_ = 0.0, k_scale_ = 0.0;
 };
 

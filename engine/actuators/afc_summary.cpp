@@ -9,17 +9,25 @@
 namespace rs::actuators {
 
 ActuationSummary summarize_actuation(const CaseConfig& cfg) {
+  const ActuatorConfig& a = cfg.actuator;
+  if (a.kind == ActuatorKind::none || afc_signal_is_zero(a)) return {};
+  if (!a.discrete) return summarize_actuation(cfg, JetCommand(a));
+  return summarize_actuation(cfg, JetCommand(cfg, AfcSchedule::load(a.afc_table)));
+}
+
+ActuationSummary summarize_actuation(const CaseConfig& cfg, const JetCommand& command) {
   ActuationSummary s;
   const ActuatorConfig& a = cfg.actuator;
   if (a.kind == ActuatorKind::none || afc_signal_is_zero(a)) return s;
   s.active = true;
-  // 1/2 degree samples resolve the switches of a 12/rev square wave and the 2-5/rev harmonics.
-  constexpr int kSamples = 720;
+  // 1/2 degree samples resolve the switches of a 12/rev square wave and the 2-5/rev harmonics; the
+  // discrete jets' 0.1 deg levels need their own clock.
+  const int kSamples = command.discrete() ? static_cast<int>(command.levels().size()) : 720;
   const double tip_mach = cfg.rotor.omega * cfg.rotor.radius / cfg.flight.speed_of_sound;
   double power = 0.0, cmu = 0.0, on = 0.0;
   for (int k = 0; k < kSamples; ++k) {
     const double psi = 2.0 * std::numbers::pi * k / kSamples;
-    const double u = afc_signal(a, psi);
+    const double u = command(psi + 1e-9);  // inside sample k, not on its edge
     // Local Mach number at the segment centre; floored where the section barely moves (the retreating
     // side at high mu), where C_mu at a fixed jet velocity is unbounded and meaningless.
     const double mach = std::max(tip_mach * (a.segment_center + cfg.flight.mu * std::sin(psi)), 0.05);

@@ -6,8 +6,7 @@
 // continuous lift's range over a revolution: above the band the suction-side jet (which lowers the
 // lift) blows, below it the pressure-side jet, inside it both are off.
 //
-// Not yet wired into the rotor case: it produces the discrete signal over one revolution; a case
-// driven by it is work to come (see the README's status).
+// A case with actuator.discrete runs on these levels (jet_command.hpp).
 #include <vector>
 
 #include "engine/actuators/afc_schedule.hpp"

@@ -202,7 +202,7 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
   res.power_kw = res.torque_nm * cfg.rotor.omega / 1000.0;
   if (!windtunnel) res.tail_power_kw = trimeq::airframe_loads(m, mu, t).tail_power_w / 1000.0;
   res.lambda_mean = last.lambda_mean;
-  const actuators::ActuationSummary act = actuators::summarize_actuation(cfg);
+  const actuators::ActuationSummary act = actuators::summarize_actuation(cfg, m.afc.command());
   res.actuated = act.active;
   res.jet_power_kw = act.jet_power_kw;
   res.cmu_avg = act.cmu_avg;

@@ -120,10 +120,15 @@ struct ActuatorConfig {
   double switch_deg = 2.0;  // azimuth over which a square-wave jet switches (valve time), E
   // harmonic: u_cont = sum_{N=2..5} u_Nc cos N psi + u_Ns sin N psi (seed 5.23), clipped to [-1, 1]
   double u2c = 0.0, u2s = 0.0, u3c = 0.0, u3s = 0.0, u4c = 0.0, u4s = 0.0, u5c = 0.0, u5s = 0.0;
-  std::string afc_table;           // CSV of identified process models; empty: built-in reconstruction
-  double cmu_full = 0.005;         // C_mu at full strength at cmu_mach, S
-  double cmu_mach = 0.5;           // S
-  double jet_power_full_kw = 3.6;  // jet power per blade at full strength, S (P ~ u^3)
+  // Discrete jets (seed §5.4): the signal delta-modulated into -1/0/+1 levels at this strength
+  // (unset: the continuous signal's peak |u_cont|).
+  bool discrete = false;
+  std::optional<double> discrete_strength;
+  double discrete_clock_deg = 1.0;  // azimuth between the modulator's decisions, E
+  std::string afc_table;            // CSV of identified process models; empty: built-in reconstruction
+  double cmu_full = 0.005;          // C_mu at full strength at cmu_mach, S
+  double cmu_mach = 0.5;            // S
+  double jet_power_full_kw = 3.6;   // jet power per blade at full strength, S (P ~ u^3)
 };
 
 // The actuation signal is zero at every azimuth: square wave at amplitude 0, or every harmonic

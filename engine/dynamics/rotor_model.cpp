@@ -113,7 +113,7 @@ RotorModel make_rotor_model(const CaseConfig& cfg) {
   m.aero_states_per_station = aero::states_per_station(m.section);
   std::vector<double> station_r(m.aero.n);
   for (int i = 0; i < m.aero.n; ++i) station_r[i] = m.e + m.aero.x[i];
-  m.afc = actuators::AfcModel(cfg.actuator, station_r, m.semichord, cfg.rotor.omega * cfg.rotor.radius);
+  m.afc = actuators::AfcModel(cfg, station_r, m.semichord, cfg.rotor.omega * cfg.rotor.radius);
   return m;
 }
 
