@@ -5,16 +5,25 @@
 #include <numbers>
 
 #include "engine/actuators/afc_signal.hpp"
+#include "engine/actuators/microflap_model.hpp"
 
 namespace rs::actuators {
 
 ActuationSummary summarize_actuation(const CaseConfig& cfg) {
   ActuationSummary s;
   const ActuatorConfig& a = cfg.actuator;
-  if (a.kind == ActuatorKind::none || afc_signal_is_zero(a)) return s;
-  s.active = true;
   // 1/2 degree samples resolve the switches of a 12/rev square wave and the 2-5/rev harmonics.
   constexpr int kSamples = 720;
+  if (a.kind == ActuatorKind::microflap) {
+    if (microflap_is_zero(a)) return s;
+    s.active = true;
+    double delta = 0.0;
+    for (int k = 0; k < kSamples; ++k) delta += microflap_command(a, 2.0 * std::numbers::pi * k / kSamples);
+    s.mean_deflection = delta / kSamples;
+    return s;
+  }
+  if (a.kind == ActuatorKind::none || afc_signal_is_zero(a)) return s;
+  s.active = true;
   const double tip_mach = cfg.rotor.omega * cfg.rotor.radius / cfg.flight.speed_of_sound;
   double power = 0.0, cmu = 0.0, on = 0.0;
   for (int k = 0; k < kSamples; ++k) {

@@ -7,11 +7,15 @@
 
 namespace rs::actuators {
 
+// The microflap (actuator.kind = microflap) is electromechanical: the seed compares its performance
+// penalty through the rotor power alone, so its actuation power is reported as 0 (not modelled), and
+// its C_mu and jet duty are 0; it reports its revolution-average deflection command instead.
 struct ActuationSummary {
-  bool active = false;        // an actuator with a nonzero signal
-  double jet_power_kw = 0.0;  // all blades, revolution average
-  double cmu_avg = 0.0;       // revolution average at the segment centre
-  double duty = 0.0;          // fraction of the revolution with a jet on
+  bool active = false;           // an actuator that changes the case (nonzero jets, or a flap that deploys)
+  double jet_power_kw = 0.0;     // all blades, revolution average
+  double cmu_avg = 0.0;          // revolution average at the segment centre
+  double duty = 0.0;             // fraction of the revolution with a jet on
+  double mean_deflection = 0.0;  // microflap: revolution average of the command delta_c / c
 };
 
 ActuationSummary summarize_actuation(const CaseConfig& cfg);

@@ -11,7 +11,7 @@ namespace rs {
 enum class TrimMode { propulsive, windtunnel };
 enum class InflowModel { uniform, linear };
 enum class IndicialSet { leishman_nguyen, jones };
-enum class ActuatorKind { none, afc };
+enum class ActuatorKind { none, afc, microflap };
 enum class ActuationSignal { square, harmonic };
 
 struct RotorConfig {
@@ -105,9 +105,11 @@ struct SolverConfig {
   double trim_relaxation = 1.0;   // seed C.37
 };
 
-// Trailing-edge actuation on a blade segment (seed ch. 3, 5.4, 6.3). An actuator whose signal is
-// zero everywhere (amplitude 0, or all harmonic amplitudes 0) is no actuator: the case is the
-// baseline, bit for bit.
+// Trailing-edge actuation on a blade segment (seed ch. 3, 5.3, 5.4, 6.3): pulsed jets (afc) or a
+// microflap, both driven by the same signal u_cont(psi). A jet actuator whose signal is zero everywhere
+// (amplitude 0, or all harmonic amplitudes 0) is no actuator: the case is the baseline, bit for bit.
+// A microflap with a zero signal still has its static deflection microflap_delta0 (seed 5.18), so it
+// is the baseline only when microflap_delta0 = 0 too.
 struct ActuatorConfig {
   ActuatorKind kind = ActuatorKind::none;
   double segment_center = 0.75;  // r/R, S (seed: 0.69 R - 0.81 R)
@@ -124,6 +126,12 @@ struct ActuatorConfig {
   double cmu_full = 0.005;         // C_mu at full strength at cmu_mach, S
   double cmu_mach = 0.5;           // S
   double jet_power_full_kw = 3.6;  // jet power per blade at full strength, S (P ~ u^3)
+  // Microflap (seed 5.3, 5.18-5.19): deflection command clip(delta0 + (max / 2) u_cont, 0, max), in
+  // fractions of the chord; its increments at full deployment come from microflap_table (E).
+  double microflap_delta0 = 0.0075;  // static deflection delta_0 / c, S (seed: 0.75 %c)
+  double microflap_max = 0.015;      // full deployment / c, S (seed: 1.5 %c)
+  std::string microflap_table;       // CSV of increments at full deployment on M; empty: built-in estimate
+  double microflap_lag = 2.0;        // first-order lag time constant, semichords, E
 };
 
 struct CaseConfig {

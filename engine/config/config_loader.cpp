@@ -417,6 +417,12 @@ void validate(const CaseConfig& c) {
          "actuator.segment_center +- actuator.segment_length / 2 = [" + num(lo) + ", " + num(hi) +
              "] must lie within [aero.root_cutout, 1] = [" + num(c.aero.root_cutout) + ", 1]");
   }
+  if (c.actuator.kind == ActuatorKind::microflap) {
+    need(c.actuator.microflap_delta0 <= c.actuator.microflap_max,
+         "actuator.microflap_delta0 = " + num(c.actuator.microflap_delta0) +
+             " must not exceed actuator.microflap_max = " + num(c.actuator.microflap_max) +
+             " (the flap deploys between 0 and its maximum)");
+  }
 
   // The compressible indicial aerodynamics (beta^2 = 1 - M^2) need subsonic sections everywhere.
   const double tip_speed = c.rotor.omega * c.rotor.radius;

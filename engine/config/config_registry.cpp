@@ -13,7 +13,7 @@ namespace {
 constexpr std::array<std::string_view, 2> kTrimNames{"propulsive", "windtunnel"};
 constexpr std::array<std::string_view, 2> kInflowNames{"uniform", "linear"};
 constexpr std::array<std::string_view, 2> kIndicialNames{"leishman_nguyen", "jones"};
-constexpr std::array<std::string_view, 2> kActuatorNames{"none", "afc"};
+constexpr std::array<std::string_view, 3> kActuatorNames{"none", "afc", "microflap"};
 constexpr std::array<std::string_view, 2> kSignalNames{"square", "harmonic"};
 
 // Names indexed by enumerator value; the unit tests check the mapping both ways.
@@ -176,7 +176,8 @@ constexpr std::array<TableInfo, 9> kTables{{
     {"inflow", "Rotor inflow model"},
     {"fuselage", "Fuselage drag and the hub position relative to the c.g. (trim moments)"},
     {"tail_rotor", "Tail rotor (blade-element theory, uniform inflow) for propulsive trim"},
-    {"actuator", "Trailing-edge flow control on a blade segment: pulsed jets (AFC ROM) and their signal"},
+    {"actuator",
+     "Trailing-edge flow control on a blade segment: pulsed jets (AFC ROM) or a microflap, and their signal"},
     {"solver", "Time integration, periodicity and trim iteration"},
 }};
 
@@ -255,11 +256,11 @@ std::vector<KeyInfo> build_registry() {
       RS_KEY(real, tail_rotor, x_hub, "R", {ex(0), in(5)}, "S/E", "Tail-rotor hub distance aft of the main hub, / R"),
       RS_KEY(real, tail_rotor, z_hub, "R", {in(-5), in(5)}, "S/E", "Tail-rotor hub height above the main hub, / R"),
       // ---- [actuator] ----------------------------------------------------------------------------------
-      RS_KEY(choice, actuator, kind, "S", "none, or afc: pulsed trailing-edge jets (pressure and suction side) through the process-model ROM (seed 3.5-3.11)"),
+      RS_KEY(choice, actuator, kind, "S", "none; afc: pulsed trailing-edge jets (pressure and suction side) through the process-model ROM (seed 3.5-3.11); microflap: a deployable Gurney flap driven by the same signal (seed 5.3, 5.18-5.19)"),
       RS_KEY(real, actuator, segment_center, "R", {ex(0), in(1)}, "S", "Centre r/R of the actuated segment (seed: 0.75)"),
       RS_KEY(real, actuator, segment_length, "R", {ex(0), in(1)}, "S", "Length / R of the actuated segment (seed: 0.12, i.e. 0.69 R - 0.81 R); aerodynamic stations inside it are actuated"),
       RS_KEY(choice, actuator, signal, "S", "square: amplitude sgn(cos(N psi - phase)) (seed 6.3); harmonic: sum of u_Nc cos N psi + u_Ns sin N psi, N = 2..5 (seed 5.23)"),
-      RS_KEY(real, actuator, amplitude, "1", {in(0), in(1)}, "S", "Square wave: jet strength u, fraction of full strength (0.5 in seed 6.3); 0 is the baseline"),
+      RS_KEY(real, actuator, amplitude, "1", {in(0), in(1)}, "S", "Square wave: signal strength u, fraction of full jet strength (0.5 in seed 6.3); 0 is the baseline for the jets (a microflap keeps microflap_delta0)"),
       RS_KEY(integer, actuator, harmonic, "/rev", {in(1), in(12)}, "S", "Square wave: frequency N of the switching, per revolution"),
       RS_KEY(real, actuator, phase_offset_deg, "deg", {in(-360), in(360)}, "S", "Square wave: phase offset of cos(N psi - phase), blade azimuth psi"),
       RS_KEY(real, actuator, switch_deg, "deg", {in(0), in(20)}, "E", "Square wave: azimuth over which a jet switches on or off (a tanh ramp; the valve time); 0 is an ideal jump; default is an estimate"),
@@ -275,6 +276,10 @@ std::vector<KeyInfo> build_registry() {
       RS_KEY(real, actuator, cmu_full, "1", {ex(0), in(1)}, "S", "Jet momentum coefficient C_mu at full strength at actuator.cmu_mach (C_mu ~ u^2 (cmu_mach / M)^2 at fixed jet velocity)"),
       RS_KEY(real, actuator, cmu_mach, "1", {ex(0), ex(1)}, "S", "Mach number at which C_mu = actuator.cmu_full"),
       RS_KEY(real, actuator, jet_power_full_kw, "kW", {in(0), in(1000)}, "S", "Jet power per blade at full strength (P ~ u^3)"),
+      RS_KEY(real, actuator, microflap_delta0, "1", {in(0), in(0.1)}, "S", "Microflap: static deflection delta_0 / chord (seed 5.18: 0.0075); the command is clip(delta_0 + (microflap_max / 2) u_cont, 0, microflap_max); must be <= microflap_max"),
+      RS_KEY(real, actuator, microflap_max, "1", {ex(0), in(0.1)}, "S", "Microflap: full deployment / chord (seed: 0.015, a 1.5 %c Gurney flap); the table's increments are at this deflection"),
+      RS_KEY(text, actuator, microflap_table, "E", "Microflap: CSV of dC_l, dC_m, dC_d at full deployment on Mach (docs/microflap_table.md); empty: the built-in estimate +0.30, -0.06, +0.005 at every M, from the Gurney-flap literature, not the seed"),
+      RS_KEY(real, actuator, microflap_lag, "semichords", {ex(0), in(100)}, "E", "Microflap: time constant of the first-order lag of the loads behind the command, in semichords travelled; default is an estimate"),
       // ---- [solver] ------------------------------------------------------------------------------------
       RS_KEY(real, solver, rtol, "1", {ex(0), in(0.1)}, "", "CVODE relative tolerance; 1e-5 moves the 4/rev hub loads by ~0.1 % against 1e-7, within the periodic tolerance"),
       RS_KEY(real, solver, atol, "1", {ex(0), in(0.1)}, "", "CVODE absolute tolerance on the nondimensional states"),
@@ -359,6 +364,9 @@ std::string_view to_string(InflowModel model) {
 }
 std::string_view to_string(IndicialSet set) {
   return kIndicialNames[static_cast<std::size_t>(set)];
+}
+std::string_view to_string(ActuatorKind kind) {
+  return kActuatorNames[static_cast<std::size_t>(kind)];
 }
 
 std::string format_double(double x) {

@@ -77,6 +77,7 @@ const KeyInfo* find_key(std::string_view dotted_name);
 std::string_view to_string(TrimMode mode);
 std::string_view to_string(InflowModel model);
 std::string_view to_string(IndicialSet set);
+std::string_view to_string(ActuatorKind kind);
 
 // Shortest text that reads back to the same double (std::to_chars), always a valid TOML float:
 // "4.91", "-8.0", "1e-06", "nan", "inf".

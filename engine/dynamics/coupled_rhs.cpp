@@ -36,7 +36,7 @@ CoupledRhs::CoupledRhs(const RotorModel& model, const inflow::InflowModel& inflo
     v->assign(na, 0.0);
   a_.assign(static_cast<std::size_t>(na) * m_.nq, 0.0);
   coeffs_.resize(na);
-  afc_ = actuators::AfcEvaluator(m_.afc);
+  actuator_ = actuators::ActuatorEvaluator(m_.afc, m_.microflap);
   cq_.assign(static_cast<std::size_t>(na) * m_.nq, 0.0);
   if (m_.nq > kMaxModal) throw std::invalid_argument("too many modes: at most 24 modal coordinates");
   for (auto* v : {&snap_.alpha_eff, &snap_.mach, &snap_.cl, &snap_.cm, &snap_.cd, &snap_.ut, &snap_.up})
@@ -215,11 +215,13 @@ void CoupledRhs::evaluate(double psi, const double* y, double* ydot, RootLoads* 
   aero::SectionOutputs out{cl_.data(),   cm_.data(),   cd_.data(),  dcl0_.data(),
                            dcl1_.data(), dcm0_.data(), dcm1_.data()};
   aero::section_outputs(m_.section, xa, in, out);
-  // Jet ROM (seed 3.10-3.11): its increments do not depend on the accelerations, so they are part of
-  // the loads on both passes; its derivatives are computed here, once.
-  const double* xfc = y + m_.afc_offset();
-  afc_.evaluate(psi, U_.data(), mach_.data(), alpha_.data(), xfc, ydot ? ydot + m_.afc_offset() : nullptr);
-  afc_.add_increments(rlm_.data(), cl_.data(), cm_.data(), cd_.data());
+  // The actuator, jet ROM (seed 3.10-3.11) or microflap lag (seed 5.3): its increments do not depend
+  // on the accelerations, so they are part of the loads on both passes; its derivatives are computed
+  // here, once.
+  const double* xfc = y + m_.actuator_offset();
+  actuator_.evaluate(psi, U_.data(), mach_.data(), alpha_.data(), xfc,
+                     ydot ? ydot + m_.actuator_offset() : nullptr);
+  actuator_.add_increments(rlm_.data(), cl_.data(), cm_.data(), cd_.data());
 
   // Generalized mass: structural (diagonal, orthonormal modes) plus the apparent mass.
   MassMatrix M = MassMatrix::Zero(nq, nq);
@@ -283,7 +285,7 @@ void CoupledRhs::evaluate(double psi, const double* y, double* ydot, RootLoads* 
   if (loads) {
     aero::SectionOutputs out_full{cl_.data(), cm_.data(), cd_.data()};
     aero::section_outputs(m_.section, xa, in_full, out_full);
-    afc_.add_increments(rlm_.data(), cl_.data(), cm_.data(), cd_.data());
+    actuator_.add_increments(rlm_.data(), cl_.data(), cm_.data(), cd_.data());
   }
   for (int i = 0; i < na; ++i) {
     const double U = U_[i];
@@ -359,7 +361,7 @@ void CoupledRhs::initial_state(double psi, double* y) {
   aero::SectionInputs in{U_.data(),  mach_.data(), alpha_.data(), W0_.data(),
                          W1_.data(), W0d_.data(),  W1d_.data(),   rlm_.data()};
   aero::section_initial_state(m_.section, in, y + 2 * m_.nq);
-  afc_.initial_state(psi, U_.data(), mach_.data(), alpha_.data(), y + m_.afc_offset());
+  actuator_.initial_state(psi, U_.data(), mach_.data(), alpha_.data(), y + m_.actuator_offset());
 }
 
 }  // namespace rs::dynamics

@@ -1,11 +1,13 @@
 #pragma once
 // The coupled right-hand side of one blade (seed C.21-C.29): modal structural dynamics (seed app. B-C)
 // with the per-station section aerodynamics (seed ch. 4) as states. The state vector is
-// [q (nq), dq/dpsi (nq), aerodynamic states (station-major SoA)], the independent variable psi.
+// [q (nq), dq/dpsi (nq), aerodynamic states (station-major SoA), actuator states (jet ROM or
+// microflap lag, from RotorModel::actuator_offset())], the independent variable psi.
 // All workspace is allocated in the constructor: evaluating the right-hand side allocates nothing.
 #include <array>
 #include <vector>
 
+#include "engine/actuators/actuator_evaluator.hpp"
 #include "engine/dynamics/rotor_model.hpp"
 #include "engine/inflow/inflow_model.hpp"
 
@@ -42,7 +44,9 @@ class CoupledRhs {
   // Root loads of the blade at psi for state y (evaluates the accelerations first).
   RootLoads root_loads(double psi, const double* y);
   const SectionSnapshot& snapshot() const { return snap_; }
-  long afc_clamped() const { return afc_.clamped(); }  // jet ROM schedule queries clamped to its table
+  long afc_clamped() const {
+    return actuator_.afc_clamped();
+  }  // jet ROM schedule queries clamped to its table
   // Quasi-steady initial aerodynamic states for the rigid, undeformed blade at psi.
   void initial_state(double psi, double* y);
 
@@ -60,8 +64,8 @@ class CoupledRhs {
   std::vector<double> a_, cq_;                     // dW0dot/dqdd and (C q) per station, [station * nq + k]
   std::vector<double> dy_, dz_, v1_, w1_;          // air velocity direction and slopes per station
   std::vector<double> p5y_, p5z_, mx_;             // aerodynamic force and moment per length, "5" frame
-  std::vector<aero::RfaCoeffs> coeffs_;  // RFA coefficients per station, computed once per evaluation
-  actuators::AfcEvaluator afc_;          // the jet ROM's work space (inactive without an actuator)
+  std::vector<aero::RfaCoeffs> coeffs_;    // RFA coefficients per station, computed once per evaluation
+  actuators::ActuatorEvaluator actuator_;  // jet ROM or microflap work space (inactive without one)
   SectionSnapshot snap_;
 };
 

@@ -58,8 +58,10 @@ PeriodicResult PeriodicSolver::solve(const Controls& controls, std::vector<doubl
   std::vector<std::pair<int, int>> blocks{{0, nq}, {nq, 2 * nq}};
   for (int k = 0; k < m_.aero_states_per_station; ++k)
     blocks.push_back({2 * nq + k * m_.aero.n, 2 * nq + (k + 1) * m_.aero.n});
+  const int xa = m_.actuator_offset();
   for (int k = 0; k < kernels::kAfcStates && m_.afc.active(); ++k)
-    blocks.push_back({m_.afc_offset() + k * m_.afc.count(), m_.afc_offset() + (k + 1) * m_.afc.count()});
+    blocks.push_back({xa + k * m_.afc.count(), xa + (k + 1) * m_.afc.count()});
+  if (m_.microflap.active()) blocks.push_back({xa, xa + m_.microflap.count()});  // the flap deflections
   blocks.push_back({ny, ny + 1});
   std::vector<double> ext_start(ny + 1), ext_end(ny + 1);
   double ct_used = inflow_ct_;

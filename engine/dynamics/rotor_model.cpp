@@ -114,6 +114,7 @@ RotorModel make_rotor_model(const CaseConfig& cfg) {
   std::vector<double> station_r(m.aero.n);
   for (int i = 0; i < m.aero.n; ++i) station_r[i] = m.e + m.aero.x[i];
   m.afc = actuators::AfcModel(cfg.actuator, station_r, m.semichord, cfg.rotor.omega * cfg.rotor.radius);
+  m.microflap = actuators::MicroflapModel(cfg.actuator, station_r, m.semichord);
   return m;
 }
 

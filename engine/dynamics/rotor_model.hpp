@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "engine/actuators/afc_model.hpp"
+#include "engine/actuators/microflap_model.hpp"
 #include "engine/aero/section_model.hpp"
 #include "engine/config/case_config.hpp"
 #include "engine/structure/blade_modes.hpp"
@@ -49,10 +50,14 @@ struct RotorModel {
   std::vector<double> damping;  // modal viscous damping 2 zeta omega M
   aero::SectionParams section;
   int aero_states_per_station = 0;
-  actuators::AfcModel afc;  // inactive unless actuator.kind = afc with a nonzero signal
-  // State: q, dq/dpsi, the section states (station-major SoA), then the jet ROM states.
-  int afc_offset() const { return 2 * nq + aero_states_per_station * aero.n; }
-  int state_size() const { return afc_offset() + afc.state_size(); }
+  // The actuator: at most one of the two is active (one actuator.kind per case).
+  actuators::AfcModel afc;              // inactive unless actuator.kind = afc with a nonzero signal
+  actuators::MicroflapModel microflap;  // inactive unless actuator.kind = microflap and it deploys
+  // State: q, dq/dpsi, the section states (station-major SoA), then the actuator's states (the jet ROM
+  // or the microflap lag), starting at actuator_offset().
+  int actuator_offset() const { return 2 * nq + aero_states_per_station * aero.n; }
+  int actuator_state_size() const { return afc.state_size() + microflap.state_size(); }
+  int state_size() const { return actuator_offset() + actuator_state_size(); }
 
   // Dimensional scales for what a person sees.
   double force_scale() const;               // N per unit nondimensional force (m0 Omega^2 R^2)

@@ -44,7 +44,8 @@ namespace {
   X(actuator, amplitude) X(actuator, harmonic) X(actuator, phase_offset_deg) X(actuator, switch_deg)     \
   X(actuator, u2c) X(actuator, u2s) X(actuator, u3c) X(actuator, u3s) X(actuator, u4c) X(actuator, u4s)  \
   X(actuator, u5c) X(actuator, u5s) X(actuator, afc_table) X(actuator, cmu_full) X(actuator, cmu_mach)   \
-  X(actuator, jet_power_full_kw)                                                                         \
+  X(actuator, jet_power_full_kw) X(actuator, microflap_delta0) X(actuator, microflap_max)                \
+  X(actuator, microflap_table) X(actuator, microflap_lag)                                                \
   X(solver, rtol) X(solver, atol) X(solver, steps_per_rev) X(solver, max_revolutions)                    \
   X(solver, periodic_tol) X(solver, trim_tol) X(solver, max_trim_iterations) X(solver, max_case_seconds)                             \
   X(solver, trim_relaxation)
