@@ -5,46 +5,18 @@
 // signal with no actuator at all.
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <numbers>
+#include <string>
+#include <utility>
+#include <vector>
 
-#include "engine/config/config_loader.hpp"
-#include "engine/dynamics/periodic_response.hpp"
-#include "engine/inflow/inflow_model.hpp"
+#include "tests/support/fixed_controls_response.hpp"
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using Response = rs::test::FixedControlsResponse;
 
-struct Response {
-  rs::dynamics::PeriodicResult periodic;
-  rs::dynamics::LoadsMap map;
-  std::vector<int> actuated;
-};
-
-// A periodic response at fixed, plausible mu = 0.3 controls (inputs, not expected values).
 Response respond(std::vector<std::string> sets) {
-  sets.insert(sets.begin(), {"flight.mu=0.3", "solver.steps_per_rev=72"});
-  const rs::CaseConfig cfg = rs::load_case_config("", sets);
-  const auto m = rs::dynamics::make_rotor_model(cfg);
-  auto inflow = rs::inflow::make_inflow(cfg.inflow.model);
-  rs::dynamics::PeriodicSolver solver(m, *inflow, cfg.solver.rtol, cfg.solver.atol);
-  rs::dynamics::Controls c;
-  c.theta0 = 8.5 * kDeg;
-  c.theta1c = 0.1 * kDeg;
-  c.theta1s = -4.5 * kDeg;
-  c.alpha_R = 5.3 * kDeg;
-  c.phi_R = 2.1 * kDeg;
-  c.mu = 0.3;
-  std::vector<double> y = solver.rest_state(c);
-  rs::dynamics::PeriodicOptions po;
-  po.samples_per_rev = cfg.solver.steps_per_rev;
-  po.tolerance = 1e-4;  // the default of solver.periodic_tol
-  po.max_revolutions = 60;
-  Response r;
-  r.periodic = solver.solve(c, y, po, &r.map);
-  r.actuated = m.afc.stations();
-  return r;
+  return rs::test::respond_at_fixed_controls(std::move(sets));
 }
 
 TEST(AfcInTheBlade, ZeroSignalIsTheBaselineBitForBit) {
