@@ -26,8 +26,10 @@ struct CaseResult {
   double lambda_mean = NAN;
   // Actuation (zero without an actuator): jet power of all blades and revolution-average C_mu at the
   // segment centre (engine/actuators/afc_summary.hpp), and the ROM schedule queries clamped to its table.
+  // A microflap reports jet power 0 (electromechanical, not modelled) and its mean deflection command.
   bool actuated = false;
   double jet_power_kw = 0.0, cmu_avg = 0.0;
+  double mean_deflection = 0.0;  // microflap: revolution-average delta_c / chord
   long rom_clamped_queries = 0;
   int revolutions = 0;           // total revolutions integrated, trim included
   double periodic_change = NAN;  // convergence measure of the final revolution

@@ -186,6 +186,7 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
   res.actuated = act.active;
   res.jet_power_kw = act.jet_power_kw;
   res.cmu_avg = act.cmu_avg;
+  res.mean_deflection = act.mean_deflection;
   res.rom_clamped_queries = solver.rhs().afc_clamped();
   res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;

@@ -87,7 +87,17 @@ void print_json(const CaseConfig& cfg, const CaseResult& r) {
   j.value("model", cfg.inflow.model == InflowModel::uniform ? "uniform" : "linear");
   j.value("lambda_mean", r.lambda_mean);
   j.end_object();
-  if (r.actuated) {
+  if (r.actuated && cfg.actuator.kind == ActuatorKind::microflap) {
+    const bool builtin = cfg.actuator.microflap_table.empty();
+    j.begin_object("actuator");
+    j.value("kind", "microflap");
+    j.value("jet_power_kw", 0.0);
+    j.value("power_note", "electromechanical flap: actuation power not modelled (0); compare power_kw");
+    j.value("mean_deflection", r.mean_deflection);
+    j.value("increment_table",
+            builtin ? "built-in estimate (E, not the seed's data)" : cfg.actuator.microflap_table);
+    j.end_object();
+  } else if (r.actuated) {
     const bool builtin = cfg.actuator.afc_table.empty();
     j.begin_object("actuator");
     j.value("kind", "afc");
@@ -127,7 +137,9 @@ void print_text(const CaseConfig& cfg, const CaseResult& r) {
   std::printf("\nthrust %.1f N (C_T = %.6f), torque %.1f N m, power %.2f kW (tail rotor %.2f kW)\n",
               r.thrust_n, r.CT, r.torque_nm, r.power_kw, r.tail_power_kw);
   std::printf("mean inflow lambda = %.6f\n", r.lambda_mean);
-  if (r.actuated)
+  if (r.actuated && cfg.actuator.kind == ActuatorKind::microflap)
+    std::printf("microflap: mean deflection %.4f c (actuation power not modelled)\n", r.mean_deflection);
+  else if (r.actuated)
     std::printf("jets: %.3f kW (all blades), C_mu,avg %.5f, %ld ROM queries clamped to the table\n",
                 r.jet_power_kw, r.cmu_avg, r.rom_clamped_queries);
   std::printf("revolutions %d, periodic change %.2e (tolerance %.1e), %ld ODE steps, %.2f s\n", r.revolutions,

@@ -80,6 +80,22 @@ assert 0.0 < a["cmu_avg"] < 0.005, a
 assert "reconstruction" in a["rom_table"], a
 PY
 
+# Microflap: the same 4/rev half-strength square wave drives the flap, 0.75 +- 0.375 %c (seed 5.18 with
+# our map delta_0 + (delta_max / 2) u). Reference: a signal symmetric about zero averages to delta_0 =
+# 0.0075; the flap is electromechanical, its actuation power is not modelled and reported as 0.
+"$BIN" case --set actuator.kind=microflap --set actuator.harmonic=4 --set actuator.amplitude=0.5 --json \
+  >"$TMP/flap.json" || fail "microflap case exited $?"
+python3 - "$TMP/flap.json" <<'PY' || fail "microflap case output"
+import json, sys
+d = json.load(open(sys.argv[1]))
+a = d["actuator"]
+assert d["converged"], d["reason"]
+assert a["kind"] == "microflap", a
+assert a["jet_power_kw"] == 0.0 and "not modelled" in a["power_note"], a
+assert abs(a["mean_deflection"] - 0.0075) < 1e-9, a
+assert "estimate" in a["increment_table"], a
+PY
+
 # The default job (no sub-command) is the default sweep: a cube in the working directory, and where
 # it is and how to open it on stdout; run again, it reports the finished cube.
 (cd "$TMP" && "$BIN" >default.txt 2>&1) || fail "default job exited $?: $(tail -3 "$TMP/default.txt")"
