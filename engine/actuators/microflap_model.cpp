@@ -21,7 +21,8 @@ MicroflapModel::MicroflapModel(const ActuatorConfig& cfg, const std::vector<doub
                                double semichord)
     : cfg_(cfg), b_(semichord) {
   if (microflap_is_zero(cfg)) return;
-  // The same stations as the jets (afc_model.cpp): those on the segment, three with the defaults.
+  // The same stations as the jets (afc_model.cpp): those on the segment (two of the default 19 Gauss
+  // stations lie in 0.69-0.81 R).
   const double lo = cfg.segment_center - 0.5 * cfg.segment_length;
   const double hi = cfg.segment_center + 0.5 * cfg.segment_length;
   for (int i = 0; i < static_cast<int>(station_r.size()); ++i)
