@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "engine/actuators/actuated_stations.hpp"
 #include "engine/actuators/afc_signal.hpp"
 #include "engine/config/config_error.hpp"
 
@@ -12,16 +13,7 @@ AfcModel::AfcModel(const CaseConfig& full, const std::vector<double>& station_r,
     : cfg_(full.actuator), b_(semichord), k_scale_(1.0 / tip_speed) {
   const ActuatorConfig& cfg = full.actuator;
   if (cfg.kind != ActuatorKind::afc || afc_signal_is_zero(cfg)) return;
-  // A station is actuated when it lies on the segment: with the default 19 stations, three of them
-  // (0.12 R of span at a station spacing of ~0.04 R).
-  const double lo = cfg.segment_center - 0.5 * cfg.segment_length;
-  const double hi = cfg.segment_center + 0.5 * cfg.segment_length;
-  for (int i = 0; i < static_cast<int>(station_r.size()); ++i)
-    if (station_r[i] >= lo && station_r[i] <= hi) stations_.push_back(i);
-  if (stations_.empty())
-    throw ConfigError("actuator.segment_length: the segment [" + std::to_string(lo) + ", " +
-                      std::to_string(hi) +
-                      "] R holds no aerodynamic station; lengthen it or raise aero.stations");
+  stations_ = actuated_stations(cfg, station_r);
   schedule_ = std::make_shared<const AfcSchedule>(AfcSchedule::load(cfg.afc_table));
   command_ = JetCommand(full, *schedule_);
 }

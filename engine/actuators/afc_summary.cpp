@@ -5,23 +5,34 @@
 #include <numbers>
 
 #include "engine/actuators/afc_signal.hpp"
+#include "engine/actuators/microflap_model.hpp"
 
 namespace rs::actuators {
 
 ActuationSummary summarize_actuation(const CaseConfig& cfg) {
   const ActuatorConfig& a = cfg.actuator;
-  if (a.kind == ActuatorKind::none || afc_signal_is_zero(a)) return {};
-  if (!a.discrete) return summarize_actuation(cfg, JetCommand(a));
-  return summarize_actuation(cfg, JetCommand(cfg, AfcSchedule::load(a.afc_table)));
+  if (a.kind == ActuatorKind::afc && a.discrete && !afc_signal_is_zero(a))
+    return summarize_actuation(cfg, JetCommand(cfg, AfcSchedule::load(a.afc_table)));
+  return summarize_actuation(cfg, JetCommand(a));
 }
 
 ActuationSummary summarize_actuation(const CaseConfig& cfg, const JetCommand& command) {
   ActuationSummary s;
   const ActuatorConfig& a = cfg.actuator;
+  // 1/2 degree samples resolve the switches of a 12/rev square wave and the 2-5/rev harmonics; the
+  // discrete jets' levels need their own clock.
+  if (a.kind == ActuatorKind::microflap) {
+    constexpr int kFlapSamples = 720;
+    if (microflap_is_zero(a)) return s;
+    s.active = true;
+    double delta = 0.0;
+    for (int k = 0; k < kFlapSamples; ++k)
+      delta += microflap_command(a, 2.0 * std::numbers::pi * k / kFlapSamples);
+    s.mean_deflection = delta / kFlapSamples;
+    return s;
+  }
   if (a.kind == ActuatorKind::none || afc_signal_is_zero(a)) return s;
   s.active = true;
-  // 1/2 degree samples resolve the switches of a 12/rev square wave and the 2-5/rev harmonics; the
-  // discrete jets' 0.1 deg levels need their own clock.
   const int kSamples = command.discrete() ? static_cast<int>(command.levels().size()) : 720;
   const double tip_mach = cfg.rotor.omega * cfg.rotor.radius / cfg.flight.speed_of_sound;
   double power = 0.0, cmu = 0.0, on = 0.0;

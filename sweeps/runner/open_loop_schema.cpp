@@ -21,7 +21,10 @@ double percent_change(double x, double x0) {
 
 std::string actuation_text(const ActuatorConfig& a) {
   if (a.kind == ActuatorKind::none) return "none";
-  std::string s = "afc ";
+  std::string s = a.kind == ActuatorKind::microflap
+                      ? "microflap delta = clip(" + num(a.microflap_delta0) + " c + " +
+                            num(0.5 * a.microflap_max) + " c u, 0, " + num(a.microflap_max) + " c) with u "
+                      : "afc ";
   if (a.signal == ActuationSignal::square) {
     s += "square: u = " + num(a.amplitude) + " sgn(cos(" + std::to_string(a.harmonic) + " psi - " +
          num(a.phase_offset_deg) + " deg)), switching over " + num(a.switch_deg) + " deg";
