@@ -1,6 +1,6 @@
 # The physics of one case, one static library per module folder. No HDF5, no thread pools.
 # A module may use the modules listed before it and kernels/.
-set(RS_ENGINE_MODULES config structure aero actuators inflow hub trim dynamics case)
+set(RS_ENGINE_MODULES config structure aero actuators inflow hub trim control dynamics case)
 set(RS_DEPS_config tomlplusplus::tomlplusplus)
 set(RS_DEPS_structure Eigen3::Eigen)
 set(RS_DEPS_aero rs_kernels Eigen3::Eigen)
@@ -8,6 +8,7 @@ set(RS_DEPS_actuators rs_config rs_kernels Eigen3::Eigen)
 set(RS_DEPS_inflow Eigen3::Eigen)
 set(RS_DEPS_hub Eigen3::Eigen)
 set(RS_DEPS_trim Eigen3::Eigen)
+set(RS_DEPS_control Eigen3::Eigen)
 set(RS_DEPS_dynamics rs_structure rs_aero rs_actuators rs_inflow rs_hub Eigen3::Eigen SUNDIALS::cvode SUNDIALS::nvecserial)
 set(RS_DEPS_case rs_config rs_dynamics rs_trim)
 foreach(mod ${RS_ENGINE_MODULES})
