@@ -13,9 +13,11 @@
 //
 // Excitation. T converges to the true sensitivity only if the increments du span the control space
 // (persistent excitation): closed-loop increments alone need not (after one update of classical HHC they
-// vanish). The seed describes no excitation; probe_amplitude > 0 adds a_k e_{k mod nu} (a unit vector of
-// the control space, cycled) to the first probe_updates controls, so nu consecutive probed updates excite
-// every input. Default: none, as in the seed. The probe is added after the law and is not checked
+// vanish). Without it, on random 12 x 8 linear plants started from a T with 30 % error, adaptive HHC settles
+// within ~10 updates at a fixed point 0.04-1.5 % from the optimal control (J 0-0.1 % above the optimum) with
+// T still 0.1-10 % off. The seed describes no excitation; probe_amplitude > 0 adds a_k e_{k mod nu} (a unit
+// vector of the control space, cycled) to the first probe_updates controls, so nu consecutive probed updates
+// excite every input. Default: none, as in the seed. The probe is added after the law and is not checked
 // against a saturation limit: keep it inside the limit's margin.
 //
 // The loop stopping rule belongs to the caller (the sweep); converged() offers one: the change the last

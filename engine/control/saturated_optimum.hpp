@@ -10,6 +10,13 @@
 // active-set method (active_set_qp.hpp). When the unconstrained optimum already satisfies the discrete
 // constraint it is returned as it is (bit-identical to hhc_optimal_control).
 //
+// Accuracy of the discretisation: the solution u_d is feasible for the continuous constraint (to round-off,
+// checked on fine_check's grid). The tightened grid set contains the continuous one shrunk by
+// m = grid_margin / half-range (2.4e-4 for 720 points and 5/rev), so J(u_d) exceeds the continuous optimum
+// J(u*) by at most -m grad J(u*).u* + m^2 u*^T H u* (objective error ~ h^2), and |u_d - u*|^2 <= that gap
+// / lambda_min(H) (control error ~ h: a vertex of the grid polygon may sit up to half a grid step in phase
+// from u*). tests/unit/control_saturation.cpp checks both bounds.
+//
 // H = T^T Q T + R must be positive definite for the dual method. When it is not (T rank-deficient and R = 0:
 // LDLT's reciprocal condition estimate below kHhcRcondMin), a ridge 1e-10 max(diag H) I is added and the
 // result says so; of the many optimal controls this picks one close to the smallest.
