@@ -13,6 +13,8 @@ enum class InflowModel { uniform, linear };
 enum class IndicialSet { leishman_nguyen, jones };
 enum class ActuatorKind { none, afc, microflap };
 enum class ActuationSignal { square, harmonic };
+enum class HhcMode { none, classical, adaptive };
+enum class FdStencil { forward, central };
 
 struct RotorConfig {
   int blades = 4;                 // S
@@ -162,6 +164,21 @@ inline bool actuator_is_off(const ActuatorConfig& a) {
   return false;
 }
 
+// Higher-harmonic control of the actuator's harmonics u2c ... u5s (seed ch. 5, 6.4-6.5) and the
+// finite-difference sensitivity T = dz/du it starts from. The weights are Q = I on the 12 N_b/rev hub
+// loads and R = control_weight I on the 8 harmonics (seed 5.4).
+struct ControlConfig {
+  HhcMode hhc = HhcMode::none;
+  FdStencil fd_stencil = FdStencil::central;
+  double fd_step = 0.1;                       // perturbation of each harmonic, fraction of full strength
+  std::optional<double> saturation_power_kw;  // jet-power limit per blade (unset: full strength, 3.6 kW)
+  double control_weight = 0.0;                // R = control_weight I
+  int max_updates = 20;                       // control updates before the loop gives up
+  double update_tol = 1e-3;                   // stop when |du| < update_tol (fraction of full strength)
+  bool retrim = true;                         // trim again with the final control on (seed 5.1.2)
+  bool discrete_rerun = true;                 // AFC: run the final control again as discrete jets (5.4)
+};
+
 struct CaseConfig {
   RotorConfig rotor;
   BladeConfig blade;
@@ -171,6 +188,7 @@ struct CaseConfig {
   FuselageConfig fuselage;
   TailRotorConfig tail_rotor;
   ActuatorConfig actuator;
+  ControlConfig control;
   SolverConfig solver;
 };
 

@@ -15,6 +15,8 @@ constexpr std::array<std::string_view, 2> kInflowNames{"uniform", "linear"};
 constexpr std::array<std::string_view, 2> kIndicialNames{"leishman_nguyen", "jones"};
 constexpr std::array<std::string_view, 3> kActuatorNames{"none", "afc", "microflap"};
 constexpr std::array<std::string_view, 2> kSignalNames{"square", "harmonic"};
+constexpr std::array<std::string_view, 3> kHhcNames{"none", "classical", "adaptive"};
+constexpr std::array<std::string_view, 2> kStencilNames{"forward", "central"};
 
 // Names indexed by enumerator value; the unit tests check the mapping both ways.
 template <class E>
@@ -27,6 +29,10 @@ constexpr std::span<const std::string_view> enum_names() {
     return kIndicialNames;
   } else if constexpr (std::is_same_v<E, ActuatorKind>) {
     return kActuatorNames;
+  } else if constexpr (std::is_same_v<E, HhcMode>) {
+    return kHhcNames;
+  } else if constexpr (std::is_same_v<E, FdStencil>) {
+    return kStencilNames;
   } else {
     static_assert(std::is_same_v<E, ActuationSignal>, "an enumeration key needs its names here");
     return kSignalNames;
@@ -168,7 +174,7 @@ KeyInfo choice(std::string_view name, std::string_view conf, std::string_view de
 #define RS_KEY(kind, group, member, ...) \
   kind<&CaseConfig::group, &decltype(CaseConfig::group)::member>(#group "." #member, __VA_ARGS__)
 
-constexpr std::array<TableInfo, 9> kTables{{
+constexpr std::array<TableInfo, 10> kTables{{
     {"rotor", "Main-rotor geometry and blade mass (through the Lock number)"},
     {"blade", "Blade structure: rotating frequency targets or stiffnesses, modes, quadrature"},
     {"aero", "Section aerodynamics: stations, drag polar, unsteady attached flow, ONERA dynamic stall"},
@@ -178,6 +184,7 @@ constexpr std::array<TableInfo, 9> kTables{{
     {"tail_rotor", "Tail rotor (blade-element theory, uniform inflow) for propulsive trim"},
     {"actuator",
      "Trailing-edge flow control on a blade segment: pulsed jets (AFC ROM) or a microflap, and their signal"},
+    {"control", "Higher-harmonic control of the actuator (seed ch. 5) and its finite-difference sensitivity T"},
     {"solver", "Time integration, periodicity and trim iteration"},
 }};
 
@@ -283,6 +290,16 @@ std::vector<KeyInfo> build_registry() {
       RS_KEY(real, actuator, microflap_max, "1", {ex(0), in(0.1)}, "S", "Microflap: full deployment / chord (seed: 0.015, a 1.5 %c Gurney flap); the table's increments are at this deflection"),
       RS_KEY(text, actuator, microflap_table, "E", "Microflap: CSV of dC_l, dC_m, dC_d at full deployment on Mach (docs/microflap_table.md); empty: the built-in estimate +0.30, -0.06, +0.005 at every M, from the Gurney-flap literature, not the seed"),
       RS_KEY(real, actuator, microflap_lag, "semichords", {ex(0), in(100)}, "E", "Microflap: time constant of the first-order lag of the loads behind the command, in semichords travelled; default is an estimate"),
+      // ---- [control] -----------------------------------------------------------------------------------
+      RS_KEY(choice, control, hhc, "", "none; classical: HHC with T identified first (seed 5.1-5.9); adaptive: T updated by recursive least squares (seed 5.10-5.15)"),
+      RS_KEY(choice, control, fd_stencil, "", "Finite differences for T = dz/du: forward (8 perturbed runs) or central (16)"),
+      RS_KEY(real, control, fd_step, "1", {ex(0), in(0.5)}, "", "Perturbation of each control harmonic for T, fraction of full strength (above the 1 % jets-off threshold)"),
+      RS_KEY(optional_real, control, saturation_power_kw, "kW", {ex(0), in(1000)}, "S", "Jet-power limit per blade; the jets' peak strength is (P / actuator.jet_power_full_kw)^(1/3) (seed 5.2); unset: full strength"),
+      RS_KEY(real, control, control_weight, "1", {in(0), in(1e6)}, "", "R = control_weight I in J = z'Qz + u'Ru (Q = I; seed 5.4)"),
+      RS_KEY(integer, control, max_updates, "1", {in(1), in(1000)}, "", "Control updates before the loop stops unconverged"),
+      RS_KEY(real, control, update_tol, "1", {ex(0), in(1)}, "", "The loop has converged when the control changes by less than this (Euclidean norm of the 8 harmonics)"),
+      RS_KEY(boolean, control, retrim, "", "Trim again with the final control on (seed 5.1.2)"),
+      RS_KEY(boolean, control, discrete_rerun, "", "Jets: run the final control again as discrete jets by delta modulation (seed 5.4) and report both"),
       // ---- [solver] ------------------------------------------------------------------------------------
       RS_KEY(real, solver, rtol, "1", {ex(0), in(0.1)}, "", "CVODE relative tolerance; 1e-5 moves the 4/rev hub loads by ~0.1 % against 1e-7, within the periodic tolerance"),
       RS_KEY(real, solver, atol, "1", {ex(0), in(0.1)}, "", "CVODE absolute tolerance on the nondimensional states"),

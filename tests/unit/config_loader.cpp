@@ -47,6 +47,9 @@ namespace {
   X(actuator, jet_power_full_kw) X(actuator, microflap_delta0) X(actuator, microflap_max)                \
   X(actuator, microflap_table) X(actuator, microflap_lag) X(actuator, discrete)                         \
   X(actuator, discrete_strength) X(actuator, discrete_clock_deg)                                         \
+  X(control, hhc) X(control, fd_stencil) X(control, fd_step) X(control, saturation_power_kw)             \
+  X(control, control_weight) X(control, max_updates) X(control, update_tol) X(control, retrim)          \
+  X(control, discrete_rerun)                                                                             \
   X(solver, rtol) X(solver, atol) X(solver, steps_per_rev) X(solver, max_revolutions)                    \
   X(solver, periodic_tol) X(solver, trim_tol) X(solver, max_trim_iterations) X(solver, max_case_seconds)                             \
   X(solver, trim_relaxation)
@@ -113,6 +116,12 @@ ActuatorKind perturb(ActuatorKind) {
 }
 ActuationSignal perturb(ActuationSignal) {
   return ActuationSignal::harmonic;
+}
+HhcMode perturb(HhcMode) {
+  return HhcMode::adaptive;
+}
+FdStencil perturb(FdStencil) {
+  return FdStencil::forward;
 }
 
 CaseConfig everything_changed() {

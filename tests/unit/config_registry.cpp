@@ -17,7 +17,8 @@ TEST(ConfigRegistry, NamesAreUniqueDottedAndInKnownTables) {
   std::set<std::string_view> names;
   std::set<std::string_view> tables;
   for (const auto& t : config_tables()) tables.insert(t.name);
-  EXPECT_EQ(tables.size(), 9u);  // rotor blade aero flight inflow fuselage tail_rotor actuator solver
+  EXPECT_EQ(tables.size(),
+            10u);  // rotor blade aero flight inflow fuselage tail_rotor actuator control solver
   for (const auto& k : config_keys()) {
     EXPECT_TRUE(names.insert(k.name).second) << "duplicate key " << k.name;
     EXPECT_EQ(std::count(k.name.begin(), k.name.end(), '.'), 1) << k.name;
