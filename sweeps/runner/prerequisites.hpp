@@ -13,6 +13,8 @@
 
 namespace rs::runner {
 
+struct RunOutcome;  // sensitivity_runs.hpp
+
 // One prerequisite and its cases still to run, shared by those cases while they are in flight.
 struct Prerequisite {
   std::string key;      // sweep::prerequisite_key of its cases
@@ -22,7 +24,8 @@ struct Prerequisite {
   std::shared_ptr<const CaseResult> result;  // null: not trimmed (impossible configuration, exception)
   std::string error;                         // why its cases cannot start from it; empty when they can
   double wall_s = 0.0;
-  std::size_t written = 0;  // its cases written so far: the writer's alone
+  std::size_t written = 0;        // its outcomes written so far: the writer's alone
+  std::size_t runs_per_case = 1;  // outcomes per case: a sensitivity point has one per perturbed run
   std::size_t cases() const { return static_cast<std::size_t>(last - first); }
 };
 
@@ -40,6 +43,8 @@ struct Outcome {
   double wall_s = 0.0;
   std::shared_ptr<const CaseResult> result;
   std::shared_ptr<Prerequisite> prerequisite;  // for the writer's count of what is left of it
+  // Sensitivity study: the perturbed run this outcome is (sensitivity_runs.hpp); null otherwise.
+  std::shared_ptr<const RunOutcome> run;
 };
 
 // One case of p. Not shared: run_case from the default guess. Shared: p's result itself when the

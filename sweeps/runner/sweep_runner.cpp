@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -23,6 +24,8 @@
 #include "sweeps/runner/open_loop_schema.hpp"
 #include "sweeps/runner/prerequisites.hpp"
 #include "sweeps/runner/progress.hpp"
+#include "sweeps/runner/sensitivity_runs.hpp"
+#include "sweeps/runner/sensitivity_schema.hpp"
 
 namespace rs::runner {
 namespace {
@@ -67,6 +70,18 @@ std::string hostname() {
   return buf;
 }
 
+cube::Schema study_schema(const sweep::Plan& plan) {
+  switch (plan.spec.study) {
+    case sweep::Study::open_loop:
+      return open_loop_schema(plan);
+    case sweep::Study::sensitivity:
+      return sensitivity_schema(plan);
+    case sweep::Study::baseline:
+      break;
+  }
+  return baseline_schema(plan);
+}
+
 }  // namespace
 
 int run(const sweep::Plan& plan, const RunOptions& opt) {
@@ -79,6 +94,8 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
                                 "' already exists: use --resume to continue it, or remove it");
 
   const bool open_loop = plan.spec.study == sweep::Study::open_loop;
+  const bool sensitivity = plan.spec.study == sweep::Study::sensitivity;
+  const std::size_t runs_per_case = sensitivity ? sweep::sensitivity_runs(plan.base) : 1;
   cube::Provenance prov;
   prov.config_toml = plan.spec.text;
   prov.cmdline = opt.cmdline;
@@ -91,10 +108,9 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
 
   Journal journal = continuing ? Journal::resume(journal_path, plan.fingerprint)
                                : Journal::create(journal_path, plan.fingerprint);
-  cube::CubeWriter writer =
-      exists && continuing ? cube::CubeWriter::open(opt.cube)
-                           : cube::CubeWriter::create(
-                                 opt.cube, open_loop ? open_loop_schema(plan) : baseline_schema(plan), prov);
+  cube::CubeWriter writer = exists && continuing
+                                ? cube::CubeWriter::open(opt.cube)
+                                : cube::CubeWriter::create(opt.cube, study_schema(plan), prov);
   if (writer.plan_fingerprint() != plan.fingerprint)
     throw std::invalid_argument("cannot resume: '" + opt.cube + "' was written for another plan");
   // The spec text is in /provenance/config_toml; the base configuration every point started from,
@@ -127,6 +143,7 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
   struct CaseWork {
     std::size_t id;
     Shared prerequisite;
+    std::size_t run = 0;  // sensitivity: which perturbed run of the point
   };
 
   flow::graph g;
@@ -141,6 +158,7 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
     p->last = groups.cases.data() + groups.starts[next + 1];
     p->key = sweep::prerequisite_key(plan, sweep::point(plan, *p->first));
     p->shared = groups.shared(next);
+    p->runs_per_case = runs_per_case;
     ++next;
     return p;
   });
@@ -156,7 +174,8 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
   });
   using Expand = flow::multifunction_node<Shared, std::tuple<CaseWork>>;
   Expand expand(g, flow::unlimited, [](const Shared& p, Expand::output_ports_type& out) {
-    for (const std::size_t* c = p->first; c != p->last; ++c) std::get<0>(out).try_put(CaseWork{*c, p});
+    for (const std::size_t* c = p->first; c != p->last; ++c)
+      for (std::size_t r = 0; r < p->runs_per_case; ++r) std::get<0>(out).try_put(CaseWork{*c, p, r});
   });
   flow::queue_node<CaseWork> waiting(g);
   // Bounded in flight: memory stays flat whatever the number of cases.
@@ -168,7 +187,15 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
         const bool free =
             w.prerequisite->result && sweep::is_own_prerequisite(plan, sweep::point(plan, w.id));
         if (g_stop && !free) return std::nullopt;
-        progress.started(w.id);
+        if (w.run == 0) progress.started(w.id);
+        if (sensitivity) {
+          Outcome o;
+          o.point = sweep::point(plan, w.id);
+          o.prerequisite = w.prerequisite;
+          o.start = kStartFromPrerequisite;
+          o.run = std::make_shared<const RunOutcome>(compute_sensitivity_run(w.id, *w.prerequisite, w.run));
+          return o;
+        }
         return compute_case(plan, w.id, w.prerequisite, opt.retry);
       });
   double writer_s = 0.0;  // time in the serial writer (cube, flush, journal): its share of the wall time
@@ -201,20 +228,42 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
   // Output 0 frees a place in flight; output 1 a place for a prerequisite, once its last case is in.
   using Sink =
       flow::multifunction_node<std::optional<Outcome>, std::tuple<flow::continue_msg, flow::continue_msg>>;
+  // Sensitivity points whose runs are still coming in, by case id (the writer's alone).
+  std::map<std::size_t, SensitivityPoint> points;
   Sink sink(g, flow::serial, [&](const std::optional<Outcome>& o, Sink::output_ports_type& out) {
     if (o) {
       const auto w0 = std::chrono::steady_clock::now();
-      CaseRecord rec =
-          baseline_record(plan, o->point, o->status, o->result.get(), o->error, o->wall_s, o->start);
-      if (open_loop)
-        add_open_loop_record(rec, o->status, o->result.get(), o->prerequisite->result.get(), o->actuation);
-      writer.write_case(o->point.index, rec.numeric, rec.strings);
-      writer_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-      uncommitted.push_back({o->point.case_id, o->status, o->start, o->wall_s, o->error, o->note});
-      ++written;
-      if (std::chrono::duration<double>(w0 - last_commit).count() >= 0.2 || o->wall_s >= 0.2) commit();
       Prerequisite& p = *o->prerequisite;
-      if (++p.written == p.cases()) {
+      std::optional<CaseRecord> rec;
+      int status = o->status;
+      double wall = o->wall_s;
+      std::string error = o->error;
+      if (o->run) {
+        auto it = points.try_emplace(o->point.case_id, runs_per_case).first;
+        it->second.add(*o->run);
+        if (it->second.complete()) {
+          const auto a = it->second.assemble(p.config.config, p.result.get());
+          status = a.ok ? kStatusOk : kStatusFailed;
+          error = a.ok ? std::string{} : a.error;
+          wall = p.wall_s + a.wall_s;
+          rec =
+              baseline_record(plan, o->point, status, a.ok ? p.result.get() : nullptr, error, wall, o->start);
+          add_sensitivity_record(*rec, a);
+          points.erase(it);
+        }
+      } else {
+        rec = baseline_record(plan, o->point, o->status, o->result.get(), o->error, o->wall_s, o->start);
+        if (open_loop)
+          add_open_loop_record(*rec, o->status, o->result.get(), o->prerequisite->result.get(), o->actuation);
+      }
+      if (rec) {
+        writer.write_case(o->point.index, rec->numeric, rec->strings);
+        uncommitted.push_back({o->point.case_id, status, o->start, wall, error, o->note});
+        ++written;
+      }
+      writer_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+      if (rec && (std::chrono::duration<double>(w0 - last_commit).count() >= 0.2 || wall >= 0.2)) commit();
+      if (++p.written == p.cases() * p.runs_per_case) {
         p.result.reset();  // every case that needs it has been computed
         std::get<1>(out).try_put(flow::continue_msg());
       }

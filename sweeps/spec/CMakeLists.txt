@@ -3,4 +3,4 @@
 file(GLOB RS_SWEEP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(rs_sweep STATIC ${RS_SWEEP_SOURCES})
 target_include_directories(rs_sweep PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(rs_sweep PUBLIC rs_config)
+target_link_libraries(rs_sweep PUBLIC rs_config rs_control)

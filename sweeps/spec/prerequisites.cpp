@@ -17,7 +17,15 @@ bool is_actuator_axis(const Axis& axis) {
 }
 
 bool is_prerequisite_axis(const Plan& plan, const Axis& axis) {
-  return plan.spec.study == Study::open_loop ? !is_actuator_axis(axis) : is_flight_axis(axis);
+  switch (plan.spec.study) {
+    case Study::open_loop:
+      return !is_actuator_axis(axis);
+    case Study::sensitivity:
+      return true;
+    case Study::baseline:
+      break;
+  }
+  return is_flight_axis(axis);
 }
 
 std::string prerequisite_key(const Plan& plan, const CasePoint& point) {
@@ -45,6 +53,7 @@ Resolved resolve_prerequisite(const Plan& plan, const CasePoint& point) {
 }
 
 bool is_own_prerequisite(const Plan& plan, const CasePoint& point) {
+  if (plan.spec.study == Study::sensitivity) return false;  // a point is its perturbed runs
   if (plan.spec.study == Study::open_loop) {
     const Resolved r = resolve(plan, point);
     return r.ok && actuator_is_off(r.config.actuator);
@@ -77,7 +86,7 @@ PrerequisiteGroups group_by_prerequisite(const Plan& plan, const std::vector<std
   constexpr std::uint32_t kNone = UINT32_MAX;
   std::vector<std::uint32_t> renumber(in_plan.size(), kNone);
   PrerequisiteGroups g;
-  g.every = plan.spec.study == Study::open_loop;
+  g.every = plan.spec.study != Study::baseline;
   std::vector<std::size_t> count;
   for (const std::size_t id : case_ids) {
     std::uint32_t& r = renumber[group_of[id]];

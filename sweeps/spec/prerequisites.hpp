@@ -6,7 +6,9 @@
 //    flight condition), shared when several cases have it;
 //  - open_loop study: the case's configuration without its actuator (every axis but the actuator.*
 //    ones applied, actuator.kind = "none"): the baseline its changes are measured against, always
-//    computed, and stored in the cube beside each case.
+//    computed, and stored in the cube beside each case;
+//  - sensitivity study: the point's configuration at its base control, trimmed: the runs perturbing
+//    each control harmonic start from it at its trim.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -20,7 +22,7 @@ bool is_flight_axis(const Axis& axis);
 // An axis of the actuation: its key is in the [actuator] table.
 bool is_actuator_axis(const Axis& axis);
 // An axis whose value the prerequisite of a case takes from the case (else from the base): flight
-// axes (baseline study), every axis but the actuation's (open_loop).
+// axes (baseline study), every axis but the actuation's (open_loop), every axis (sensitivity).
 bool is_prerequisite_axis(const Plan& plan, const Axis& axis);
 
 // What identifies the prerequisite of a case: its assignments of prerequisite axes in axis order,
@@ -47,7 +49,7 @@ struct PrerequisiteGroups {
   std::size_t size() const { return starts.size() - 1; }
   // Trimmed once for several cases. A prerequisite of one case is not computed: that case alone
   // starts from the default guess (a trim from scratch and a second one from it would cost more).
-  // Open loop: always, the baseline of the changes.
+  // Open loop and sensitivity: always (the baseline of the changes; the point's trim).
   bool every = false;
   bool shared(std::size_t g) const { return every || plan_cases[g] > 1; }
 };

@@ -11,6 +11,7 @@
 #include "engine/config/config_registry.hpp"
 #include "rotorsweep/version.hpp"
 #include "sweeps/spec/prerequisites.hpp"
+#include "sweeps/spec/sensitivity_points.hpp"
 #include "sweeps/spec/sweep_spec.hpp"
 
 namespace rs::sweep {
@@ -221,6 +222,14 @@ Resolved resolve_some(const Plan& plan, const CasePoint& point, const std::vecto
       return r;
     }
   }
+  if (plan.spec.study == Study::sensitivity) {
+    // The control is the harmonic signal (seed 5.23-5.24): its u2c ... u5s are the base control u0.
+    if (r.config.actuator.kind == ActuatorKind::none) {
+      r.error = "a sensitivity study needs an actuator: actuator.kind = \"afc\" or \"microflap\"";
+      return r;
+    }
+    r.config.actuator.signal = ActuationSignal::harmonic;
+  }
   try {
     rs::validate(r.config);
   } catch (const ConfigError& e) {
@@ -255,9 +264,17 @@ PlanEstimate estimate(const Plan& plan, int threads) {
               : plan.spec.threads > 0 ? plan.spec.threads
                                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   e.seconds_per_case = kSecondsPerTrimmedCase;
-  e.seconds_per_dependent_case = plan.spec.study != Study::open_loop ? kSecondsPerCaseFromPrerequisite
-                                 : plan.spec.retrim                  ? kSecondsPerTrimmedCase
-                                                                     : kSecondsPerHeldCase;
+  switch (plan.spec.study) {
+    case Study::baseline:
+      e.seconds_per_dependent_case = kSecondsPerCaseFromPrerequisite;
+      break;
+    case Study::open_loop:
+      e.seconds_per_dependent_case = plan.spec.retrim ? kSecondsPerTrimmedCase : kSecondsPerHeldCase;
+      break;
+    case Study::sensitivity:  // a point is its perturbed runs, each held at the point's trim
+      e.seconds_per_dependent_case = static_cast<double>(sensitivity_runs(plan.base)) * kSecondsPerHeldCase;
+      break;
+  }
   e.core_seconds = e.seconds_per_case * static_cast<double>(e.trims) +
                    e.seconds_per_dependent_case * static_cast<double>(e.from_prerequisite);
   // A case waits for its prerequisite: no sweep is shorter than one trim plus one case from it.
@@ -277,13 +294,19 @@ std::string describe_plan(const Plan& plan) {
   std::ostringstream out;
   out << "sweep " << s.name << " (" << s.path << ")\n";
   const bool open_loop = s.study == Study::open_loop;
-  out << "study: " << to_string(s.study)
-      << (open_loop
-              ? s.retrim ? " (actuated cases re-trimmed, against the trimmed baseline of their configuration)"
-                         : " (actuated cases at the trim of their baseline: the same configuration without "
-                           "the actuator, trimmed)"
-              : " (one trimmed case per point)")
-      << "\n";
+  const bool sensitivity = s.study == Study::sensitivity;
+  out << "study: " << to_string(s.study);
+  if (open_loop)
+    out << (s.retrim ? " (actuated cases re-trimmed, against the trimmed baseline of their configuration)"
+                     : " (actuated cases at the trim of their baseline: the same configuration without the "
+                       "actuator, trimmed)");
+  else if (sensitivity)
+    out << " (T = dz/du per point: trimmed at its base control, then " << sensitivity_runs(plan.base) << " "
+        << (plan.base.control.fd_stencil == FdStencil::central ? "central" : "forward")
+        << "-difference runs at that trim, step " << format_double(plan.base.control.fd_step) << ")";
+  else
+    out << " (one trimmed case per point)";
+  out << "\n";
   out << "sampling: " << to_string(s.sampling);
   if (s.method_name != to_string(s.sampling)) out << " (as " << s.method_name << ")";
   switch (s.sampling) {
@@ -325,7 +348,10 @@ std::string describe_plan(const Plan& plan) {
   }
   out << "base: preset " << s.preset;
   for (const auto& b : s.base_sets) out << ", " << b;
-  if (open_loop) {
+  if (sensitivity) {
+    out << "\npoints: " << e.prerequisites << " trimmed at their base control; each then runs "
+        << sensitivity_runs(plan.base) << " perturbed runs, independent tasks of the graph\n";
+  } else if (open_loop) {
     out << "\nbaselines: " << e.prerequisites
         << " (the configurations without the actuator), each trimmed once; " << e.from_prerequisite << " case"
         << (e.from_prerequisite == 1 ? " starts" : "s start") << " from its baseline's state"
@@ -345,7 +371,10 @@ std::string describe_plan(const Plan& plan) {
   out << "estimated run time: " << e.trims << " trim" << (e.trims == 1 ? "" : "s")
       << " from the default guess x ~" << buf << " s";
   std::snprintf(buf, sizeof buf, "%.2g", e.seconds_per_dependent_case);
-  out << " + " << e.from_prerequisite << (open_loop ? " from a baseline x ~" : " from a prerequisite x ~")
+  out << " + " << e.from_prerequisite
+      << (open_loop     ? " from a baseline x ~"
+          : sensitivity ? " points' runs x ~"
+                        : " from a prerequisite x ~")
       << buf << " s, per core (assumed) = " << human_seconds(e.core_seconds) << " of CPU; ~"
       << human_seconds(e.wall_seconds) << " on " << e.threads << " thread" << (e.threads == 1 ? "" : "s")
       << "\n";

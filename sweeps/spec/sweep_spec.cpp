@@ -135,8 +135,10 @@ constexpr NamedAxis kOpenLoopAxes[] = {
     {"actuator", "actuator.kind"},
 };
 
-// The configuration key a study's named axis stands for; empty when the name is not one.
+// The configuration key a study's named axis stands for; empty when the name is not one. A
+// sensitivity study's control is the harmonic signal: of the named axes only the device applies.
 std::string_view study_axis_key(Study study, std::string_view name) {
+  if (study == Study::sensitivity) return name == "actuator" ? "actuator.kind" : std::string_view{};
   if (study != Study::open_loop) return {};
   for (const auto& a : kOpenLoopAxes)
     if (a.name == name) return a.key;
@@ -575,6 +577,8 @@ std::string_view to_string(Study study) {
       return "baseline";
     case Study::open_loop:
       return "open_loop";
+    case Study::sensitivity:
+      return "sensitivity";
   }
   return "?";
 }
@@ -632,19 +636,22 @@ SweepSpec load_sweep_spec(const std::string& path) {
       spec.output = s->get();
     if (const auto* s = typed<std::string>(*sweep, "sweep", "study", "a string", problems)) {
       spec.study_name = s->get();
-      const std::vector<std::string_view> later = {"sensitivity", "closed_loop"};
+      const std::vector<std::string_view> later = {"closed_loop"};
       if (spec.study_name == "baseline") {
         spec.study = Study::baseline;
       } else if (spec.study_name == "open_loop") {
         spec.study = Study::open_loop;
+      } else if (spec.study_name == "sensitivity") {
+        spec.study = Study::sensitivity;
       } else if (std::ranges::find(later, spec.study_name) != later.end()) {
-        problems.add(s->source(), "sweep.study = \"" + spec.study_name +
-                                      "\" is not implemented yet; the studies are: baseline, open_loop");
+        problems.add(s->source(),
+                     "sweep.study = \"" + spec.study_name +
+                         "\" is not implemented yet; the studies are: baseline, open_loop, sensitivity");
       } else {
         problems.add(s->source(), "sweep.study: unknown study '" + spec.study_name + "'" +
                                       suggestion(spec.study_name,
                                                  {"baseline", "open_loop", "sensitivity", "closed_loop"}) +
-                                      "; the studies are: baseline, open_loop");
+                                      "; the studies are: baseline, open_loop, sensitivity");
       }
     }
     if (const auto* b = typed<bool>(*sweep, "sweep", "retrim", "true or false", problems)) {

@@ -311,3 +311,35 @@ TEST(OpenLoopSpecErrors, BadNamedAxes) {
 
 }  // namespace
 }  // namespace rs::sweep
+
+namespace rs::sweep {
+namespace {
+
+// Sensitivity studies: the control is the harmonic signal, so its points resolve with
+// actuator.signal = "harmonic" whatever the base says, and need an actuator. Reference: the seed's
+// control vector (5.23-5.24) is the harmonic signal's amplitudes.
+TEST(SensitivitySpec, PointsUseTheHarmonicSignalAndNeedAnActuator) {
+  const Plan p = make_plan(load_sweep_spec(write("sens.toml", R"(
+[sweep]
+study = "sensitivity"
+[base]
+actuator.kind = "afc"
+actuator.u4c = 0.2
+[axes]
+actuator = ["afc", "none"]
+flight.mu = [0.3]
+)")));
+  EXPECT_EQ(p.spec.study, Study::sensitivity);
+  const Resolved afc = resolve(p, point(p, 0));
+  ASSERT_TRUE(afc.ok) << afc.error;
+  EXPECT_EQ(afc.config.actuator.signal, ActuationSignal::harmonic);
+  EXPECT_EQ(afc.config.actuator.u4c, 0.2);
+  const Resolved none = resolve(p, point(p, 1));
+  EXPECT_FALSE(none.ok);
+  EXPECT_NE(none.error.find("needs an actuator"), std::string::npos) << none.error;
+  // Only the device is a named axis here.
+  expect_error("[sweep]\nstudy = \"sensitivity\"\n[axes]\nphase_offset_deg = [0]\n", 4, "unknown key");
+}
+
+}  // namespace
+}  // namespace rs::sweep
