@@ -9,12 +9,13 @@
 namespace rs::actuators {
 
 AfcModel::AfcModel(const CaseConfig& full, const std::vector<double>& station_r, double semichord,
-                   double tip_speed)
+                   double tip_speed, TableCache* tables)
     : cfg_(full.actuator), b_(semichord), k_scale_(1.0 / tip_speed) {
   const ActuatorConfig& cfg = full.actuator;
   if (cfg.kind != ActuatorKind::afc || afc_signal_is_zero(cfg)) return;
   stations_ = actuated_stations(cfg, station_r);
-  schedule_ = std::make_shared<const AfcSchedule>(AfcSchedule::load(cfg.afc_table));
+  schedule_ = tables ? tables->afc(cfg.afc_table)
+                     : std::make_shared<const AfcSchedule>(AfcSchedule::load(cfg.afc_table));
   command_ = JetCommand(full, *schedule_);
 }
 

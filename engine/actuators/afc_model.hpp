@@ -12,6 +12,7 @@
 
 #include "engine/actuators/afc_schedule.hpp"
 #include "engine/actuators/jet_command.hpp"
+#include "engine/actuators/table_cache.hpp"
 #include "engine/config/case_config.hpp"
 #include "kernels/afc_rom.hpp"
 
@@ -23,7 +24,9 @@ class AfcModel {
   // cfg.actuator sets it up; station_r: r/R of every aerodynamic station; semichord b/R; tip_speed
   // Omega R in m/s. The rest of cfg serves the discrete jets' modulator (rotor, speed of sound).
   // Throws rs::ConfigError when the segment holds no station or the table is bad.
-  AfcModel(const CaseConfig& cfg, const std::vector<double>& station_r, double semichord, double tip_speed);
+  // tables: loaded tables to share (a sweep's); null: load the ROM table here.
+  AfcModel(const CaseConfig& cfg, const std::vector<double>& station_r, double semichord, double tip_speed,
+           TableCache* tables = nullptr);
 
   bool active() const { return !stations_.empty(); }
   int count() const { return static_cast<int>(stations_.size()); }

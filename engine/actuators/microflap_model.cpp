@@ -19,11 +19,12 @@ bool microflap_is_zero(const ActuatorConfig& a) {
 }
 
 MicroflapModel::MicroflapModel(const ActuatorConfig& cfg, const std::vector<double>& station_r,
-                               double semichord)
+                               double semichord, TableCache* tables)
     : cfg_(cfg), b_(semichord) {
   if (microflap_is_zero(cfg)) return;
   stations_ = actuated_stations(cfg, station_r);
-  table_ = std::make_shared<const MicroflapTable>(MicroflapTable::load(cfg.microflap_table));
+  table_ = tables ? tables->microflap(cfg.microflap_table)
+                  : std::make_shared<const MicroflapTable>(MicroflapTable::load(cfg.microflap_table));
 }
 
 MicroflapEvaluator::MicroflapEvaluator(const MicroflapModel& m) : m_(&m) {

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "engine/actuators/microflap_table.hpp"
+#include "engine/actuators/table_cache.hpp"
 #include "engine/config/case_config.hpp"
 
 namespace rs::actuators {
@@ -41,7 +42,9 @@ class MicroflapModel {
   MicroflapModel() = default;  // no microflap
   // station_r: r/R of every aerodynamic station; semichord b/R. Throws rs::ConfigError when the segment
   // holds no station or the table is bad.
-  MicroflapModel(const ActuatorConfig& cfg, const std::vector<double>& station_r, double semichord);
+  // tables: loaded tables to share (a sweep's); null: load the increment table here.
+  MicroflapModel(const ActuatorConfig& cfg, const std::vector<double>& station_r, double semichord,
+                 TableCache* tables = nullptr);
 
   bool active() const { return !stations_.empty(); }
   int count() const { return static_cast<int>(stations_.size()); }

@@ -31,7 +31,7 @@ dynamics::Controls controls_from(const trimeq::TrimVector& t, double mu) {
 CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
   const auto start = std::chrono::steady_clock::now();
   CaseResult res;
-  const dynamics::RotorModel m = dynamics::make_rotor_model(cfg);
+  const dynamics::RotorModel m = dynamics::make_rotor_model(cfg, opt.tables);
   for (int j = 0; j < m.nw; ++j) res.frequencies_flap.push_back(m.modes.flap.frequency(j));
   for (int j = 0; j < m.nv; ++j) res.frequencies_lag.push_back(m.modes.lag.frequency(j));
   for (int j = 0; j < m.np; ++j) res.frequencies_torsion.push_back(m.modes.torsion.frequency(j));

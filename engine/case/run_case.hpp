@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "engine/actuators/table_cache.hpp"
 #include "engine/case/case_result.hpp"
 #include "engine/config/case_config.hpp"
 
@@ -29,6 +30,7 @@ struct CaseOptions {
   // trim iterations, one periodic response; CaseResult::trim_residual then says how far the case is
   // from trim. Ignored without a start whose trim vector is finite.
   bool hold_trim = false;
+  actuators::TableCache* tables = nullptr;  // loaded actuator tables to share (a sweep's); null: load
 };
 
 CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt = {});

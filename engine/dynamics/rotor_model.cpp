@@ -59,7 +59,7 @@ double RotorModel::thrust_coefficient_scale() const {
   return 1.0 / (rho * std::numbers::pi);
 }
 
-RotorModel make_rotor_model(const CaseConfig& cfg) {
+RotorModel make_rotor_model(const CaseConfig& cfg, actuators::TableCache* tables) {
   RotorModel m;
   m.config = cfg;
   const auto& r = cfg.rotor;
@@ -113,8 +113,8 @@ RotorModel make_rotor_model(const CaseConfig& cfg) {
   m.aero_states_per_station = aero::states_per_station(m.section);
   std::vector<double> station_r(m.aero.n);
   for (int i = 0; i < m.aero.n; ++i) station_r[i] = m.e + m.aero.x[i];
-  m.afc = actuators::AfcModel(cfg, station_r, m.semichord, cfg.rotor.omega * cfg.rotor.radius);
-  m.microflap = actuators::MicroflapModel(cfg.actuator, station_r, m.semichord);
+  m.afc = actuators::AfcModel(cfg, station_r, m.semichord, cfg.rotor.omega * cfg.rotor.radius, tables);
+  m.microflap = actuators::MicroflapModel(cfg.actuator, station_r, m.semichord, tables);
   return m;
 }
 

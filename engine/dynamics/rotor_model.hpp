@@ -66,6 +66,7 @@ struct RotorModel {
   double blade_weight() const { return gravity * length; }  // one blade, nondimensional force
 };
 
-RotorModel make_rotor_model(const CaseConfig& cfg);
+// tables: the sweep's loaded actuator tables to share (null: each model loads its own).
+RotorModel make_rotor_model(const CaseConfig& cfg, actuators::TableCache* tables = nullptr);
 
 }  // namespace rs::dynamics

@@ -33,18 +33,21 @@ std::shared_ptr<const CaseResult> attempt(const CaseConfig& cfg, const CaseOptio
 
 }  // namespace
 
-void compute_prerequisite(const sweep::Plan& plan, Prerequisite& p, int retry) {
+void compute_prerequisite(const sweep::Plan& plan, Prerequisite& p, int retry,
+                          actuators::TableCache* tables) {
   const auto t0 = std::chrono::steady_clock::now();
   p.config = sweep::resolve_prerequisite(plan, sweep::point(plan, *p.first));
+  CaseOptions opt;
+  opt.tables = tables;
   if (!p.config.ok)
     p.error = p.config.error;
   else
-    p.result = attempt(p.config.config, {}, retry, p.error);
+    p.result = attempt(p.config.config, opt, retry, p.error);
   p.wall_s = seconds_since(t0);
 }
 
 Outcome compute_case(const sweep::Plan& plan, std::size_t case_id, const std::shared_ptr<Prerequisite>& p,
-                     int retry) {
+                     int retry, actuators::TableCache* tables) {
   Outcome o;
   o.prerequisite = p;
   o.point = sweep::point(plan, case_id);
@@ -58,6 +61,7 @@ Outcome compute_case(const sweep::Plan& plan, std::size_t case_id, const std::sh
   const bool open_loop = plan.spec.study == sweep::Study::open_loop;
   if (open_loop) o.actuation = actuation_text(cfg.config.actuator);
   CaseOptions opt;
+  opt.tables = tables;
   if (!p->shared) {
     o.start = kStartDefaultGuess;
   } else if (sweep::is_own_prerequisite(plan, o.point)) {

@@ -31,7 +31,8 @@ struct Prerequisite {
 
 // Resolves and trims a shared prerequisite from the default guess, with up to `retry` extra attempts
 // like a case.
-void compute_prerequisite(const sweep::Plan& plan, Prerequisite& p, int retry);
+// tables: the sweep's loaded actuator tables (engine/actuators/table_cache.hpp), shared by every case.
+void compute_prerequisite(const sweep::Plan& plan, Prerequisite& p, int retry, actuators::TableCache* tables);
 
 struct Outcome {
   sweep::CasePoint point;
@@ -55,6 +56,6 @@ struct Outcome {
 // Hold trim and its bits: a held case integrates from p's periodic state with p's controls, so it
 // is a function of its configuration and p's configuration, as the header above requires.
 Outcome compute_case(const sweep::Plan& plan, std::size_t case_id, const std::shared_ptr<Prerequisite>& p,
-                     int retry);
+                     int retry, actuators::TableCache* tables);
 
 }  // namespace rs::runner

@@ -17,7 +17,8 @@ void set_control(ActuatorConfig& a, const Eigen::VectorXd& u) {
 
 }  // namespace
 
-RunOutcome compute_sensitivity_run(std::size_t case_id, const Prerequisite& p, std::size_t run) {
+RunOutcome compute_sensitivity_run(std::size_t case_id, const Prerequisite& p, std::size_t run,
+                                   actuators::TableCache* tables) {
   const auto t0 = std::chrono::steady_clock::now();
   RunOutcome o;
   o.run = run;
@@ -34,6 +35,7 @@ RunOutcome compute_sensitivity_run(std::size_t case_id, const Prerequisite& p, s
     CaseOptions opt;
     opt.start = CaseStart{p.result->trim_rad, p.result->trim_jacobian, p.result->periodic_state};
     opt.hold_trim = true;
+    opt.tables = tables;
     const CaseResult r = run_case(cfg, opt);
     o.revolutions = r.revolutions;
     if (!r.converged) {

@@ -28,7 +28,9 @@ struct RunOutcome {
 };
 
 // Run `run` (0-based over the perturbed points) of case_id from its prerequisite p.
-RunOutcome compute_sensitivity_run(std::size_t case_id, const Prerequisite& p, std::size_t run);
+// tables: the sweep's loaded actuator tables.
+RunOutcome compute_sensitivity_run(std::size_t case_id, const Prerequisite& p, std::size_t run,
+                                   actuators::TableCache* tables);
 
 // The runs of one point as they come in (the writer's alone), and T once all are.
 class SensitivityPoint {

@@ -146,6 +146,7 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
     std::size_t run = 0;  // sensitivity: which perturbed run of the point
   };
 
+  actuators::TableCache tables;  // loaded once, read by every case (a pure function of its file)
   flow::graph g;
   std::size_t next = 0;
   flow::input_node<Shared> intake(g, [&](oneapi::tbb::flow_control& fc) -> Shared {
@@ -168,7 +169,7 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
   flow::limiter_node<Shared> ahead(g, bound);
   flow::function_node<Shared, Shared> trimming(g, flow::unlimited, [&](const Shared& p) {
     if (g_stop || !p->shared) return p;  // stopping: its cases will be skipped
-    compute_prerequisite(plan, *p, opt.retry);
+    compute_prerequisite(plan, *p, opt.retry, &tables);
     progress.prerequisite(p->key, p->cases(), p->error, p->result ? p->result->revolutions : 0, p->wall_s);
     return p;
   });
@@ -193,10 +194,11 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
           o.point = sweep::point(plan, w.id);
           o.prerequisite = w.prerequisite;
           o.start = kStartFromPrerequisite;
-          o.run = std::make_shared<const RunOutcome>(compute_sensitivity_run(w.id, *w.prerequisite, w.run));
+          o.run = std::make_shared<const RunOutcome>(
+              compute_sensitivity_run(w.id, *w.prerequisite, w.run, &tables));
           return o;
         }
-        return compute_case(plan, w.id, w.prerequisite, opt.retry);
+        return compute_case(plan, w.id, w.prerequisite, opt.retry, &tables);
       });
   double writer_s = 0.0;  // time in the serial writer (cube, flush, journal): its share of the wall time
   const auto run_start = std::chrono::steady_clock::now();

@@ -125,8 +125,8 @@ inline constexpr double kSecondsPerTrimmedCase = 0.6;  // per core, a trimmed ba
 inline constexpr double kSecondsPerCaseFromPrerequisite = 0.25;
 // Per core, an open-loop case held at its baseline's trim: ~17 revolutions to the new periodic
 // response at ~16 ms each with the jets' square wave (their switches shorten CVODE's steps), at mu = 0.3
-// and the default tolerances (bench/sweep/open_loop_fig6_3 in scripts/bench). A re-trimmed one is
-// assumed to cost a trim (kSecondsPerTrimmedCase).
+// and the default tolerances (sweeps/examples/open_loop_fig6_3.toml, timed by scripts/bench). A re-trimmed
+// one is assumed to cost a trim (kSecondsPerTrimmedCase).
 inline constexpr double kSecondsPerHeldCase = 0.3;
 PlanEstimate estimate(const Plan& plan, int threads = 0);
 

@@ -93,6 +93,34 @@ assert np.all(np.abs(r["CT_change_pct"].values) < 0.5), r["CT_change_pct"].value
 assert np.all(r["trim_residual_nd"].values < 1e-3), r["trim_residual_nd"].values
 PY
 
+# The device as an axis: one baseline (no actuator) for both; the flap uses no jet power.
+cat >device.toml <<'TOML'
+[sweep]
+study = "open_loop"
+output = "device.h5"
+[base]
+flight.mu = 0.3
+solver.periodic_tol = 1e-3
+solver.trim_tol = 1e-3
+actuator.amplitude = 0.5
+[axes]
+actuator = ["afc", "microflap"]
+phase_offset_deg = [0, 180]
+TOML
+"$BIN" run device.toml >/dev/null 2>device.err || fail "device run exited $?: $(cat device.err)"
+$PY - <<'PY' || fail "device cube checks"
+import numpy as np, xarray as xr
+ds = xr.open_dataset("device.h5")
+assert list(ds["actuator"].values) == ["afc", "microflap"], ds["actuator"].values
+assert (ds["case_status"].values == 0).all(), ds["error_message"].values
+b = ds["baseline_vibration_objective_nd"].values
+assert np.all(b == b.flat[0]), b
+assert (ds["jet_power_kw"].sel(actuator="microflap").values == 0).all()
+assert (ds["jet_power_kw"].sel(actuator="afc").values > 0).all()
+assert all(str(s).startswith("microflap") for s in ds["actuation_signal"].sel(actuator="microflap").values)
+assert (np.abs(ds["vibration_objective_change_pct"].values) > 1).all()
+PY
+
 # Bad specs: exit 2, file:line, no cube.
 cat >bad.toml <<'TOML'
 [sweep]
