@@ -57,7 +57,14 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
   dynamics::PeriodicOptions po_trim = po;  // trim residuals use mean loads only
   po_trim.check_harmonics = false;
   std::vector<double> y = solver.rest_state(controls_from(t, mu));
-  if (from && from->state.size() == y.size()) y = from->state;
+  if (from && from->state.size() == y.size()) {
+    y = from->state;
+  } else if (from && m.actuator_state_size() > 0 &&
+             from->state.size() == static_cast<std::size_t>(m.actuator_offset())) {
+    // A start without actuator states (the actuator-off baseline of an actuated case): its blade and
+    // section states, the actuator's from rest.
+    std::copy(from->state.begin(), from->state.end(), y.begin());
+  }
 
   dynamics::PeriodicResult last;
   std::string failure;

@@ -15,7 +15,9 @@ namespace rs {
 // §3): its CaseResult::trim_rad, trim_jacobian and periodic_state. A supplied Jacobian replaces the
 // initial finite-difference one (n trim solves of many revolutions each); solve_trim still refreshes
 // it when it stops describing the residual. A part whose size does not fit this case's model (another
-// trim mode, another number of modes or blades) is ignored.
+// trim mode, another number of modes or blades) is ignored, with one exception: a state without
+// actuator states (the actuator-off baseline) starts an actuated case's blade and section states, and
+// the actuator's start from rest.
 struct CaseStart {
   Eigen::Matrix<double, 6, 1> trim_rad;  // CaseResult::trim_deg order, radians
   Eigen::MatrixXd jacobian;              // empty: finite differences

@@ -7,10 +7,13 @@
 #include <iostream>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
+#include "engine/case/closed_loop.hpp"
 #include "engine/case/run_case.hpp"
 #include "engine/config/config_loader.hpp"
+#include "engine/control/control_layout.hpp"
 #include "rotorsweep/version.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/cli/json_writer.hpp"
@@ -55,7 +58,105 @@ void write_loads_map(const std::string& path, const dynamics::LoadsMap& m) {
   std::filesystem::rename(tmp, path);
 }
 
-void print_json(const CaseConfig& cfg, const CaseResult& r) {
+// Amplitude and phase of each control harmonic: u_Nc cos N psi + u_Ns sin N psi = A cos(N psi - phi).
+void harmonic_amplitudes(const Eigen::VectorXd& u, std::vector<double>& amp, std::vector<double>& phase_deg) {
+  amp.clear();
+  phase_deg.clear();
+  for (int n = 0; n < 4; ++n) {
+    amp.push_back(std::hypot(u[2 * n], u[2 * n + 1]));
+    phase_deg.push_back(std::atan2(u[2 * n + 1], u[2 * n]) * 180.0 / std::numbers::pi);
+  }
+}
+
+std::vector<std::string> names(const auto& a) {
+  return std::vector<std::string>(a.begin(), a.end());
+}
+
+void matrix(JsonWriter& j, std::string_view key, const Eigen::MatrixXd& m) {
+  j.begin_array(key);
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    j.begin_array();
+    for (Eigen::Index k = 0; k < m.cols(); ++k) j.item(m(i, k));
+    j.end_array();
+  }
+  j.end_array();
+}
+
+void control_json(JsonWriter& j, const CaseConfig& cfg, const ClosedLoopResult& c) {
+  const bool afc = cfg.actuator.kind == ActuatorKind::afc;
+  j.begin_object("control");
+  j.value("ok", c.ok);
+  if (c.ok)
+    j.null("reason");
+  else
+    j.value("reason", c.reason);
+  j.value("hhc", cfg.control.hhc == HhcMode::adaptive ? "adaptive" : "classical");
+  j.value("actuator", afc ? "afc" : "microflap");
+  j.value("converged", c.converged).value("control_updates", c.updates);
+  j.value("max_updates", cfg.control.max_updates).value("update_tol", cfg.control.update_tol);
+  j.value("saturated", c.saturated);
+  j.begin_object("limit");
+  j.value("signal_lo", c.limit.lo).value("signal_hi", c.limit.hi);
+  if (afc) {
+    j.value("u_lim", c.u_limit);
+    if (cfg.control.saturation_power_kw)
+      j.value("saturation_power_kw", *cfg.control.saturation_power_kw);
+    else
+      j.null("saturation_power_kw");
+  }
+  j.value("max_excess", c.limit_check_excess);
+  j.end_object();
+  j.strings("control_input", names(control::kControlInputNames));
+  const Eigen::VectorXd& u = c.u_history.back();
+  j.array("u", u);
+  std::vector<double> amp, ph;
+  harmonic_amplitudes(u, amp, ph);
+  j.array("harmonics", control::kControlHarmonics).array("amplitude", amp).array("phase_deg", ph);
+  j.begin_object("history");
+  j.begin_array("u");
+  for (const auto& uk : c.u_history) j.array({}, uk);
+  j.end_array();
+  j.array("J_nd", c.J_history).array("J_predicted_nd", c.J_predicted);
+  j.end_object();
+  j.value("vibration_reduction_pct", c.vibration_reduction_pct);
+  j.value("vibration_reduction_discrete_pct", c.vibration_reduction_discrete_pct);
+  j.value("jet_power_kw", c.jet_power_kw).value("jet_power_peak_per_blade_kw", c.jet_power_peak_per_blade_kw);
+  j.value("power_penalty_drag_pct", c.power_penalty_drag_pct);
+  j.value("power_penalty_actuation_pct", c.power_penalty_actuation_pct);
+  j.begin_object("baseline");
+  j.array("harmonics_nd", c.baseline.hub_harmonics_nd);
+  j.value("vibration_objective_nd", c.baseline.vibration_objective_nd);
+  j.value("power_kw", c.baseline.power_kw).value("CT", c.baseline.CT);
+  j.array("trim_deg", c.baseline.trim_deg);
+  j.end_object();
+  if (c.discrete) {
+    const CaseResult& d = *c.discrete;
+    j.begin_object("discrete");
+    j.array("harmonics_nd", d.hub_harmonics_nd);
+    j.value("vibration_objective_nd", d.vibration_objective_nd);
+    j.value("power_kw", d.power_kw).value("CT", d.CT).value("jet_power_kw", d.jet_power_kw);
+    j.value("power_penalty_drag_pct", c.power_penalty_drag_discrete_pct);
+    j.value("power_penalty_actuation_pct", c.power_penalty_actuation_discrete_pct);
+    j.value("revolutions", d.revolutions);
+    j.end_object();
+  } else {
+    j.null("discrete");
+  }
+  j.begin_object("sensitivity");
+  j.strings("output", names(control::kHubOutputNames)).strings("input", names(control::kControlInputNames));
+  matrix(j, "T", c.sensitivity.T);
+  j.value("stencil", c.sensitivity.stencil == control::FdStencil::Central ? "central" : "forward");
+  j.array("steps", c.sensitivity.steps).array("linearity", c.sensitivity.linearity);
+  j.value("evaluations", c.sensitivity.evaluations);
+  matrix(j, "block_determinants", c.block_determinants);
+  if (cfg.control.hhc == HhcMode::adaptive) matrix(j, "T_final", c.T_final);
+  j.end_object();
+  j.value("revolutions", c.revolutions).value("identification_revolutions", c.identification_revolutions);
+  j.value("wall_time_s", c.wall_time_s);
+  j.end_object();
+}
+
+void print_json(const CaseConfig& cfg, const CaseResult& r, const ClosedLoopResult* cl) {
   JsonWriter j(std::cout);
   j.begin_object();
   j.value("converged", r.converged);
@@ -106,6 +207,7 @@ void print_json(const CaseConfig& cfg, const CaseResult& r) {
     j.value("rom_clamped_queries", r.rom_clamped_queries);
     j.end_object();
   }
+  if (cl) control_json(j, cfg, *cl);
   j.value("revolutions", r.revolutions);
   j.begin_object("periodic").value("change", r.periodic_change).value("tolerance", r.periodic_tolerance);
   j.value("max_revolutions", cfg.solver.max_revolutions).end_object();
@@ -116,6 +218,28 @@ void print_json(const CaseConfig& cfg, const CaseResult& r) {
   j.value("version", kVersion).value("git_revision", kGitRevision);
   j.end_object();
   j.finish();
+}
+
+void print_control_text(const CaseConfig& cfg, const ClosedLoopResult& c) {
+  std::printf("\nclosed-loop HHC (%s, %s): %s after %d control updates%s\n",
+              cfg.control.hhc == HhcMode::adaptive ? "adaptive" : "classical",
+              cfg.actuator.kind == ActuatorKind::afc ? "jets" : "microflap",
+              c.converged ? "converged" : "NOT converged", c.updates, c.saturated ? ", saturated" : "");
+  if (!c.ok) std::printf("FAILED: %s\n", c.reason.c_str());
+  std::printf("J baseline %.4e -> final %.4e: vibration reduction %.1f %%", c.baseline.vibration_objective_nd,
+              c.final.vibration_objective_nd, c.vibration_reduction_pct);
+  if (c.discrete) std::printf(" (discrete jets %.1f %%)", c.vibration_reduction_discrete_pct);
+  std::printf("\nlimit on u_cont [%.4f, %.4f], final max excess %.2e\n", c.limit.lo, c.limit.hi,
+              c.limit_check_excess);
+  std::vector<double> amp, ph;
+  harmonic_amplitudes(c.u_history.back(), amp, ph);
+  for (int n = 0; n < 4; ++n)
+    std::printf("  %d/rev  amplitude %.5f  phase %+7.1f deg\n", n + 2, amp[n], ph[n]);
+  std::printf("power penalty: drag %+.2f %%, actuation %.2f %% (jets %.3f kW) of the baseline %.2f kW\n",
+              c.power_penalty_drag_pct, c.power_penalty_actuation_pct, c.jet_power_kw, c.baseline.power_kw);
+  std::printf("%d revolutions in all (%d for T), %.2f s\n", c.revolutions, c.identification_revolutions,
+              c.wall_time_s);
+  std::printf("\nthe controlled case:\n");
 }
 
 void print_text(const CaseConfig& cfg, const CaseResult& r) {
@@ -161,16 +285,25 @@ void register_case_command(CLI::App& app) {
     CaseOptions opt;
     opt.loads_map = !args->loads_map.empty();
     CaseResult r;
+    std::optional<ClosedLoopResult> cl;
     try {
-      r = run_case(cfg, opt);
+      if (cfg.control.hhc != HhcMode::none) {
+        if (opt.loads_map) throw Exit(2, "--loads-map is not available with control.hhc (closed loop)");
+        cl = run_closed_loop(cfg);
+        r = cl->final.revolutions > 0 ? cl->final : cl->baseline;
+      } else {
+        r = run_case(cfg, opt);
+      }
     } catch (const std::invalid_argument& e) {
       throw Exit(2, e.what());
     }
-    if (args->json)
-      print_json(cfg, r);
-    else
+    if (args->json) {
+      print_json(cfg, r, cl ? &*cl : nullptr);
+    } else {
+      if (cl) print_control_text(cfg, *cl);
       print_text(cfg, r);
-    if (!r.converged) throw Exit(3, "");
+    }
+    if (!r.converged || (cl && !cl->ok)) throw Exit(3, "");
     if (opt.loads_map) write_loads_map(args->loads_map, r.loads_map);
   });
 }
