@@ -128,7 +128,11 @@ ClosedLoopResult run_closed_loop(const CaseConfig& cfg_in, const ClosedLoopOptio
       !actuation_signal_is_zero(with_control(cfg, u).actuator)) {
     CaseResult d = run_at_control(cfg, res.final, u, true);
     res.revolutions += d.revolutions;
-    if (!d.converged) return fail("discrete-jet rerun: " + d.reason);
+    // Pulsed jets make the response periodic only to about the integrator's tolerance: at the small
+    // hub loads HHC leaves, that can stay above solver.periodic_tol. The rerun is then kept, as the
+    // last revolution's values, and flagged; the continuous result does not depend on it.
+    if (!d.converged) res.discrete_note = "not periodic: " + d.reason + "; the last revolution's values";
+    res.discrete_periodic = d.converged;
     res.discrete = std::move(d);
     add_power(res, *res.discrete, res.vibration_reduction_discrete_pct, res.jet_power_discrete_kw,
               res.power_penalty_drag_discrete_pct, res.power_penalty_actuation_discrete_pct);

@@ -22,7 +22,8 @@
 //     §5.4; actuator.discrete = true) and run once more, held at the final trim from the final state
 //     (our reading: the seed runs the discrete signal "in an open-loop mode" at the controlled
 //     condition, Figs. 5.4-5.5, and does not say whether it re-trims; holding isolates the
-//     discrete-continuous difference from trim changes).
+//     discrete-continuous difference from trim changes). A rerun that stays short of
+//     solver.periodic_tol is kept and flagged (discrete_periodic), not a failure of the point.
 //
 // Power penalty (seed §6.5.3, Fig. 6.18), in % of the baseline's main-rotor shaft power P_base: the
 // drag part 100 (P_final - P_base) / P_base (our reading of the seed's "power required to overcome
@@ -53,6 +54,8 @@ struct ClosedLoopResult {
   CaseResult baseline;
   CaseResult final;  // at the final control: retrimmed with control.retrim, else the last update's run
   std::optional<CaseResult> discrete;  // the discrete-jet rerun (AFC with control.discrete_rerun)
+  bool discrete_periodic = true;       // false: its values are those of its last revolution
+  std::string discrete_note;           // why not periodic
   control::FdSensitivity sensitivity;  // T (12 x 8), z0, steps, stencil, linearity, evaluations
   Eigen::MatrixXd T_final;             // the controller's T at the end (adaptive: the RLS estimate)
   Eigen::MatrixXd block_determinants;  // of the identified T (seed 6.6-6.7): 4 harmonics x 6 components

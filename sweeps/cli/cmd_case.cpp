@@ -138,6 +138,8 @@ void control_json(JsonWriter& j, const CaseConfig& cfg, const ClosedLoopResult& 
     j.value("power_penalty_drag_pct", c.power_penalty_drag_discrete_pct);
     j.value("power_penalty_actuation_pct", c.power_penalty_actuation_discrete_pct);
     j.value("revolutions", d.revolutions);
+    j.value("periodic", c.discrete_periodic);
+    if (!c.discrete_note.empty()) j.value("note", c.discrete_note);
     j.end_object();
   } else {
     j.null("discrete");

@@ -8,8 +8,13 @@
 #include <string>
 
 #include "engine/case/case_result.hpp"
+#include "engine/control/sensitivity_fd.hpp"
 #include "sweeps/runner/baseline_schema.hpp"
 #include "sweeps/spec/prerequisites.hpp"
+
+namespace rs {
+struct ClosedLoopResult;  // engine/case/closed_loop.hpp
+}  // namespace rs
 
 namespace rs::runner {
 
@@ -26,6 +31,8 @@ struct Prerequisite {
   double wall_s = 0.0;
   std::size_t written = 0;        // its outcomes written so far: the writer's alone
   std::size_t runs_per_case = 1;  // outcomes per case: a sensitivity point has one per perturbed run
+  // Closed loop: T identified about the trimmed point (closed_loop_study.hpp); null otherwise.
+  std::shared_ptr<const control::FdSensitivity> sensitivity;
   std::size_t cases() const { return static_cast<std::size_t>(last - first); }
 };
 
@@ -46,6 +53,8 @@ struct Outcome {
   std::shared_ptr<Prerequisite> prerequisite;  // for the writer's count of what is left of it
   // Sensitivity study: the perturbed run this outcome is (sensitivity_runs.hpp); null otherwise.
   std::shared_ptr<const RunOutcome> run;
+  // Closed loop: the loop's result (its final case is `result`); null otherwise.
+  std::shared_ptr<const ClosedLoopResult> closed_loop;
 };
 
 // One case of p. Not shared: run_case from the default guess. Shared: p's result itself when the

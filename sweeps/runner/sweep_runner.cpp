@@ -20,6 +20,8 @@
 #include "engine/config/config_loader.hpp"
 #include "rotorsweep/version.hpp"
 #include "sweeps/runner/baseline_schema.hpp"
+#include "sweeps/runner/closed_loop_schema.hpp"
+#include "sweeps/runner/closed_loop_study.hpp"
 #include "sweeps/runner/journal.hpp"
 #include "sweeps/runner/open_loop_schema.hpp"
 #include "sweeps/runner/prerequisites.hpp"
@@ -76,6 +78,8 @@ cube::Schema study_schema(const sweep::Plan& plan) {
       return open_loop_schema(plan);
     case sweep::Study::sensitivity:
       return sensitivity_schema(plan);
+    case sweep::Study::closed_loop:
+      return closed_loop_schema(plan);
     case sweep::Study::baseline:
       break;
   }
@@ -95,6 +99,7 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
 
   const bool open_loop = plan.spec.study == sweep::Study::open_loop;
   const bool sensitivity = plan.spec.study == sweep::Study::sensitivity;
+  const bool closed_loop = plan.spec.study == sweep::Study::closed_loop;
   const std::size_t runs_per_case = sensitivity ? sweep::sensitivity_runs(plan.base) : 1;
   cube::Provenance prov;
   prov.config_toml = plan.spec.text;
@@ -170,6 +175,7 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
   flow::function_node<Shared, Shared> trimming(g, flow::unlimited, [&](const Shared& p) {
     if (g_stop || !p->shared) return p;  // stopping: its cases will be skipped
     compute_prerequisite(plan, *p, opt.retry, &tables);
+    if (closed_loop) identify_sensitivity(*p, &tables);
     progress.prerequisite(p->key, p->cases(), p->error, p->result ? p->result->revolutions : 0, p->wall_s);
     return p;
   });
@@ -198,6 +204,7 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
               compute_sensitivity_run(w.id, *w.prerequisite, w.run, &tables));
           return o;
         }
+        if (closed_loop) return compute_closed_loop_case(plan, w.id, w.prerequisite);
         return compute_case(plan, w.id, w.prerequisite, opt.retry, &tables);
       });
   double writer_s = 0.0;  // time in the serial writer (cube, flush, journal): its share of the wall time
@@ -257,6 +264,7 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
         rec = baseline_record(plan, o->point, o->status, o->result.get(), o->error, o->wall_s, o->start);
         if (open_loop)
           add_open_loop_record(*rec, o->status, o->result.get(), o->prerequisite->result.get(), o->actuation);
+        if (closed_loop) add_closed_loop_record(*rec, o->status, o->closed_loop.get());
       }
       if (rec) {
         writer.write_case(o->point.index, rec->numeric, rec->strings);

@@ -22,6 +22,8 @@ bool is_prerequisite_axis(const Plan& plan, const Axis& axis) {
       return !is_actuator_axis(axis);
     case Study::sensitivity:
       return true;
+    case Study::closed_loop:
+      return axis.key.rfind("control.", 0) != 0;
     case Study::baseline:
       break;
   }
@@ -53,7 +55,8 @@ Resolved resolve_prerequisite(const Plan& plan, const CasePoint& point) {
 }
 
 bool is_own_prerequisite(const Plan& plan, const CasePoint& point) {
-  if (plan.spec.study == Study::sensitivity) return false;  // a point is its perturbed runs
+  if (plan.spec.study == Study::sensitivity || plan.spec.study == Study::closed_loop)
+    return false;  // a point is its perturbed runs, or its control loop
   if (plan.spec.study == Study::open_loop) {
     const Resolved r = resolve(plan, point);
     return r.ok && actuator_is_off(r.config.actuator);

@@ -8,7 +8,10 @@
 //    ones applied, actuator.kind = "none"): the baseline its changes are measured against, always
 //    computed, and stored in the cube beside each case;
 //  - sensitivity study: the point's configuration at its base control, trimmed: the runs perturbing
-//    each control harmonic start from it at its trim.
+//    each control harmonic start from it at its trim;
+//  - closed_loop study: the point's configuration but its control.* axes (HHC settings), trimmed at
+//    its base control, with T identified about it: every point of that configuration starts its loop
+//    from them.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -22,7 +25,8 @@ bool is_flight_axis(const Axis& axis);
 // An axis of the actuation: its key is in the [actuator] table.
 bool is_actuator_axis(const Axis& axis);
 // An axis whose value the prerequisite of a case takes from the case (else from the base): flight
-// axes (baseline study), every axis but the actuation's (open_loop), every axis (sensitivity).
+// axes (baseline study), every axis but the actuation's (open_loop), every axis (sensitivity), every
+// axis but the control.* ones (closed_loop).
 bool is_prerequisite_axis(const Plan& plan, const Axis& axis);
 
 // What identifies the prerequisite of a case: its assignments of prerequisite axes in axis order,

@@ -222,10 +222,11 @@ Resolved resolve_some(const Plan& plan, const CasePoint& point, const std::vecto
       return r;
     }
   }
-  if (plan.spec.study == Study::sensitivity) {
+  if (plan.spec.study == Study::sensitivity || plan.spec.study == Study::closed_loop) {
     // The control is the harmonic signal (seed 5.23-5.24): its u2c ... u5s are the base control u0.
     if (r.config.actuator.kind == ActuatorKind::none) {
-      r.error = "a sensitivity study needs an actuator: actuator.kind = \"afc\" or \"microflap\"";
+      r.error = "a " + std::string(to_string(plan.spec.study)) +
+                " study needs an actuator: actuator.kind = \"afc\" or \"microflap\"";
       return r;
     }
     r.config.actuator.signal = ActuationSignal::harmonic;
@@ -274,7 +275,13 @@ PlanEstimate estimate(const Plan& plan, int threads) {
     case Study::sensitivity:  // a point is its perturbed runs, each held at the point's trim
       e.seconds_per_dependent_case = static_cast<double>(sensitivity_runs(plan.base)) * kSecondsPerHeldCase;
       break;
+    case Study::closed_loop:  // updates and a retrim (and a discrete rerun); T is the prerequisite's
+      e.seconds_per_dependent_case =
+          (plan.base.control.max_updates / 2.0 + 1.0) * kSecondsPerHeldCase + kSecondsPerTrimmedCase;
+      break;
   }
+  if (plan.spec.study == Study::closed_loop)  // each prerequisite identifies T too
+    e.seconds_per_case += static_cast<double>(sensitivity_runs(plan.base)) * kSecondsPerHeldCase;
   e.core_seconds = e.seconds_per_case * static_cast<double>(e.trims) +
                    e.seconds_per_dependent_case * static_cast<double>(e.from_prerequisite);
   // A case waits for its prerequisite: no sweep is shorter than one trim plus one case from it.
@@ -300,6 +307,10 @@ std::string describe_plan(const Plan& plan) {
     out << (s.retrim ? " (actuated cases re-trimmed, against the trimmed baseline of their configuration)"
                      : " (actuated cases at the trim of their baseline: the same configuration without the "
                        "actuator, trimmed)");
+  else if (s.study == Study::closed_loop)
+    out << " (HHC per point from the trimmed baseline and T of its configuration, shared by the points that "
+           "differ only in control.* settings; T by "
+        << sensitivity_runs(plan.base) << " runs in parallel)";
   else if (sensitivity)
     out << " (T = dz/du per point: trimmed at its base control, then " << sensitivity_runs(plan.base) << " "
         << (plan.base.control.fd_stencil == FdStencil::central ? "central" : "forward")
@@ -351,6 +362,11 @@ std::string describe_plan(const Plan& plan) {
   if (sensitivity) {
     out << "\npoints: " << e.prerequisites << " trimmed at their base control; each then runs "
         << sensitivity_runs(plan.base) << " perturbed runs, independent tasks of the graph\n";
+  } else if (s.study == Study::closed_loop) {
+    out << "\nbaselines and T: " << e.prerequisites
+        << " (the configurations without the control.* axes), each trimmed and identified once; "
+        << e.from_prerequisite << " point" << (e.from_prerequisite == 1 ? " runs its" : "s run their")
+        << " loop from one\n";
   } else if (open_loop) {
     out << "\nbaselines: " << e.prerequisites
         << " (the configurations without the actuator), each trimmed once; " << e.from_prerequisite << " case"

@@ -135,10 +135,21 @@ constexpr NamedAxis kOpenLoopAxes[] = {
     {"actuator", "actuator.kind"},
 };
 
+constexpr NamedAxis kClosedLoopAxes[] = {
+    {"actuator", "actuator.kind"},
+    {"hhc", "control.hhc"},
+    {"saturation_power_kw", "control.saturation_power_kw"},
+};
+
 // The configuration key a study's named axis stands for; empty when the name is not one. A
 // sensitivity study's control is the harmonic signal: of the named axes only the device applies.
 std::string_view study_axis_key(Study study, std::string_view name) {
   if (study == Study::sensitivity) return name == "actuator" ? "actuator.kind" : std::string_view{};
+  if (study == Study::closed_loop) {
+    for (const auto& a : kClosedLoopAxes)
+      if (a.name == name) return a.key;
+    return {};
+  }
   if (study != Study::open_loop) return {};
   for (const auto& a : kOpenLoopAxes)
     if (a.name == name) return a.key;
@@ -579,6 +590,8 @@ std::string_view to_string(Study study) {
       return "open_loop";
     case Study::sensitivity:
       return "sensitivity";
+    case Study::closed_loop:
+      return "closed_loop";
   }
   return "?";
 }
@@ -636,22 +649,19 @@ SweepSpec load_sweep_spec(const std::string& path) {
       spec.output = s->get();
     if (const auto* s = typed<std::string>(*sweep, "sweep", "study", "a string", problems)) {
       spec.study_name = s->get();
-      const std::vector<std::string_view> later = {"closed_loop"};
       if (spec.study_name == "baseline") {
         spec.study = Study::baseline;
       } else if (spec.study_name == "open_loop") {
         spec.study = Study::open_loop;
       } else if (spec.study_name == "sensitivity") {
         spec.study = Study::sensitivity;
-      } else if (std::ranges::find(later, spec.study_name) != later.end()) {
-        problems.add(s->source(),
-                     "sweep.study = \"" + spec.study_name +
-                         "\" is not implemented yet; the studies are: baseline, open_loop, sensitivity");
+      } else if (spec.study_name == "closed_loop") {
+        spec.study = Study::closed_loop;
       } else {
         problems.add(s->source(), "sweep.study: unknown study '" + spec.study_name + "'" +
                                       suggestion(spec.study_name,
                                                  {"baseline", "open_loop", "sensitivity", "closed_loop"}) +
-                                      "; the studies are: baseline, open_loop, sensitivity");
+                                      "; the studies are: baseline, open_loop, sensitivity, closed_loop");
       }
     }
     if (const auto* b = typed<bool>(*sweep, "sweep", "retrim", "true or false", problems)) {
@@ -814,7 +824,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
         Axis a;
         a.key = key;
         a.name = r.name;
-        a.long_name = "device (" + key + ")";
+        a.long_name = key == "actuator.kind" ? "device (actuator.kind)" : "choice of " + key;
         a.labels = std::move(*labels);
         a.line = static_cast<int>(r.key->source().begin.line);
         for (std::size_t k = 0; k < a.labels.size(); ++k) a.values.push_back(static_cast<double>(k));

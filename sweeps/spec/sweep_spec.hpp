@@ -16,8 +16,9 @@ namespace rs::sweep {
 // baseline: trimmed cases; open_loop: actuated cases against the trimmed baseline of their
 // configuration (seed §6.3, docs/sweep-spec.md "Open-loop studies"); sensitivity: the matrix
 // T = dz/du of each point by finite differences about its base control (seed §6.4, "Sensitivity
-// studies"). Later: closed_loop.
-enum class Study { baseline, open_loop, sensitivity };
+// studies"); closed_loop: HHC per point from the trimmed baseline and T of its configuration, shared
+// by the points that differ only in control settings (seed §6.5, "Closed-loop studies").
+enum class Study { baseline, open_loop, sensitivity, closed_loop };
 enum class Sampling { grid, list, lhs, sobol, centered };
 
 std::string_view to_string(Study study);

@@ -175,7 +175,8 @@ TEST(SweepSpecErrors, UnknownSamplingMethod) {
 }
 
 TEST(SweepSpecErrors, OtherMistakes) {
-  expect_error("[sweep]\nstudy = \"closed_loop\"\n[axes]\nflight.mu = [0.2]\n", 2, "not implemented yet");
+  expect_error("[sweep]\nstudy = \"closedloop\"\n[axes]\nflight.mu = [0.2]\n", 2,
+               "(did you mean 'closed_loop'?)");
   expect_error("[sweep]\nretrim = true\n[axes]\nflight.mu = [0.2]\n", 2, "belongs to study = \"open_loop\"");
   expect_error("[sweep]\nstudy = \"baselin\"\n[axes]\nflight.mu = [0.2]\n", 2, "(did you mean 'baseline'?)");
   expect_error("[swep]\nname = \"x\"\n[axes]\nflight.mu = [0.2]\n", 1, "(did you mean 'sweep'?)");
