@@ -3,7 +3,7 @@
 set(RS_ENGINE_MODULES config structure aero actuators inflow hub trim control dynamics case)
 set(RS_DEPS_config tomlplusplus::tomlplusplus)
 set(RS_DEPS_structure Eigen3::Eigen)
-set(RS_DEPS_aero rs_kernels Eigen3::Eigen)
+set(RS_DEPS_aero rs_config rs_kernels Eigen3::Eigen)
 set(RS_DEPS_actuators rs_config rs_kernels Eigen3::Eigen)
 set(RS_DEPS_inflow Eigen3::Eigen)
 set(RS_DEPS_hub Eigen3::Eigen)

@@ -26,6 +26,7 @@
 
 #include "engine/actuators/kriging.hpp"
 #include "engine/config/config_error.hpp"
+#include "engine/config/named_csv.hpp"
 
 namespace rs::actuators {
 namespace detail {
@@ -45,37 +46,11 @@ constexpr double kMaxTotalNodes = 250000;  // nodes in all
 constexpr const char* kBuiltinName = "built-in reconstruction";
 
 [[noreturn]] void fail(const std::string& src, int line, const std::string& col, const std::string& what) {
-  std::ostringstream os;
-  os << src << ':' << line << ": ";
-  if (!col.empty()) os << "column '" << col << "': ";
-  os << what;
-  throw rs::ConfigError(os.str());
-}
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  for (;;) {
-    const auto c = s.find(',', start);
-    out.push_back(trim(s.substr(start, c == std::string::npos ? std::string::npos : c - start)));
-    if (c == std::string::npos) break;
-    start = c + 1;
-  }
-  return out;
+  csv_fail(src, line, col, what);
 }
 
 std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
+  return csv_number(v);
 }
 
 // Uniform axis covering [lo, hi] with spacing <= step (one node when lo == hi).
@@ -124,58 +99,18 @@ AfcSchedule AfcSchedule::load(const std::string& path) {
 }
 
 AfcSchedule AfcSchedule::parse(const std::string& csv_text, const std::string& src) {
-  std::array<int, kColumns> field_of{};  // field index of each named column
-  int n_fields = 0, header_line = 0, lineno = 0;
+  const NamedCsv csv = read_named_csv(csv_text, src, {kNames.begin(), kNames.end()},
+                                      "mach, alpha_deg, K_<l|m|d>_<ss|ps>, tau_<l|m|d>_<ss|ps>");
+  const int header_line = csv.header_line, lineno = csv.last_line;
+  const std::vector<int>& row_line = csv.lines;
   std::vector<std::array<double, kColumns>> rows;
-  std::vector<int> row_line;
-  std::istringstream in(csv_text);
-  std::string line;
-  while (std::getline(in, line)) {
-    ++lineno;
-    const std::string t = trim(line);
-    if (t.empty() || t[0] == '#') continue;
-    const auto f = split(t);
-    if (header_line == 0) {
-      header_line = lineno;
-      field_of.fill(-1);
-      for (std::size_t i = 0; i < f.size(); ++i) {
-        const auto it = std::find(kNames.begin(), kNames.end(), f[i]);
-        if (it == kNames.end())
-          fail(src, lineno, f[i],
-               "unknown column (expected mach, alpha_deg, K_<l|m|d>_<ss|ps>, tau_<l|m|d>_<ss|ps>)");
-        const auto c = static_cast<std::size_t>(it - kNames.begin());
-        if (field_of[c] >= 0) fail(src, lineno, f[i], "appears twice in the header");
-        field_of[c] = static_cast<int>(i);
-      }
-      for (int c = 0; c < kColumns; ++c)
-        if (field_of[c] < 0) fail(src, lineno, kNames[c], "missing from the header");
-      n_fields = static_cast<int>(f.size());
-      continue;
-    }
-    if (static_cast<int>(f.size()) < n_fields) {
-      for (int c = 0; c < kColumns; ++c)
-        if (field_of[c] >= static_cast<int>(f.size()))
-          fail(src, lineno, kNames[c],
-               "missing (the row has " + std::to_string(f.size()) + " fields, the header " +
-                   std::to_string(n_fields) + ")");
-    }
-    if (static_cast<int>(f.size()) > n_fields)
-      fail(src, lineno, "",
-           "the row has " + std::to_string(f.size()) + " fields, the header " + std::to_string(n_fields));
+  for (std::size_t r = 0; r < csv.rows.size(); ++r) {
     std::array<double, kColumns> v{};
-    for (int c = 0; c < kColumns; ++c) {
-      const std::string& s = f[field_of[c]];
-      errno = 0;
-      char* end = nullptr;
-      v[c] = std::strtod(s.c_str(), &end);
-      if (s.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v[c]))
-        fail(src, lineno, kNames[c], "'" + s + "' is not a finite number");
-    }
-    if (!(v[0] > 0.0 && v[0] < 1.0)) fail(src, lineno, kNames[0], "must be in (0, 1), got " + num(v[0]));
+    std::copy(csv.rows[r].begin(), csv.rows[r].end(), v.begin());
+    if (!(v[0] > 0.0 && v[0] < 1.0)) fail(src, row_line[r], kNames[0], "must be in (0, 1), got " + num(v[0]));
     for (int c = 2 + kAfcChannels; c < kColumns; ++c)
-      if (!(v[c] > 0.0)) fail(src, lineno, kNames[c], "time constants must be > 0, got " + num(v[c]));
+      if (!(v[c] > 0.0)) fail(src, row_line[r], kNames[c], "time constants must be > 0, got " + num(v[c]));
     rows.push_back(v);
-    row_line.push_back(lineno);
   }
   if (header_line == 0) fail(src, lineno, "", "no header line (expected " + std::string(kNames[0]) + ",...)");
   const int n = static_cast<int>(rows.size());

@@ -11,16 +11,13 @@
 
 #include "engine/aero/pchip.hpp"
 #include "engine/config/config_error.hpp"
+#include "engine/config/named_csv.hpp"
 
 namespace rs::aero {
 namespace {
 
 [[noreturn]] void fail(const std::string& src, int line, const std::string& col, const std::string& what) {
-  std::ostringstream os;
-  os << src << ':' << line << ": ";
-  if (!col.empty()) os << "column '" << col << "': ";
-  os << what;
-  throw rs::ConfigError(os.str());
+  rs::csv_fail(src, line, col, what);
 }
 
 std::vector<std::string> split(const std::string& s) {

@@ -78,6 +78,20 @@ cube::Schema baseline_schema(const sweep::Plan& plan) {
   return s;
 }
 
+void add_case_variable(cube::Schema& s, std::string name, std::vector<std::string> trailing,
+                       std::string units, std::string long_name, cube::Variable::Type type) {
+  cube::Variable v;
+  for (const auto& c : s.variables)
+    if (c.name == "case_start") v.coordinates = c.coordinates;
+  v.name = std::move(name);
+  v.dims = s.case_dims;
+  v.dims.insert(v.dims.end(), trailing.begin(), trailing.end());
+  v.type = type;
+  v.units = std::move(units);
+  v.long_name = std::move(long_name);
+  s.variables.push_back(std::move(v));
+}
+
 CaseRecord baseline_record(const sweep::Plan& plan, const sweep::CasePoint& p, int status,
                            const CaseResult* r, const std::string& error, double wall_time_s, int start) {
   CaseRecord rec;

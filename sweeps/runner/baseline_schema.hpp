@@ -25,6 +25,12 @@ inline constexpr const char* kStartMeanings =
 
 cube::Schema baseline_schema(const sweep::Plan& plan);
 
+// Adds a variable of every case to a study's schema: dims = the case dims then `trailing`, with the
+// auxiliary coordinates of the case variables (a sampled sweep's axis values).
+void add_case_variable(cube::Schema& s, std::string name, std::vector<std::string> trailing,
+                       std::string units, std::string long_name,
+                       cube::Variable::Type type = cube::Variable::Type::f64);
+
 struct CaseRecord {
   std::vector<std::pair<std::string, std::vector<double>>> numeric;
   std::vector<std::pair<std::string, std::string>> strings;

@@ -10,24 +10,13 @@ namespace rs::runner {
 
 cube::Schema closed_loop_schema(const sweep::Plan& plan) {
   cube::Schema s = baseline_schema(plan);
-  std::string coords;
-  for (const auto& v : s.variables)
-    if (v.name == "case_start") coords = v.coordinates;
   std::vector<std::string> in(control::kControlInputNames.begin(), control::kControlInputNames.end());
   s.dimensions.push_back({"control_input", "", "control harmonic amplitude (u, seed 5.24)", {}, in, 0});
   std::vector<double> harmonics(control::kControlHarmonics.begin(), control::kControlHarmonics.end());
   s.dimensions.push_back({"control_harmonic", "1", "control harmonic N, per revolution", harmonics, {}, 0});
   auto add = [&](std::string name, std::vector<std::string> trailing, std::string units, std::string ln,
                  cube::Variable::Type type = cube::Variable::Type::f64) {
-    cube::Variable v;
-    v.name = std::move(name);
-    v.dims = s.case_dims;
-    v.dims.insert(v.dims.end(), trailing.begin(), trailing.end());
-    v.type = type;
-    v.units = std::move(units);
-    v.long_name = std::move(ln);
-    v.coordinates = coords;
-    s.variables.push_back(std::move(v));
+    add_case_variable(s, std::move(name), std::move(trailing), std::move(units), std::move(ln), type);
   };
   using T = cube::Variable::Type;
   add("baseline_hub_loads_4p_nd", {"component", "reim"}, "1",

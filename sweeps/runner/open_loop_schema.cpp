@@ -48,20 +48,9 @@ std::string actuation_text(const ActuatorConfig& a) {
 
 cube::Schema open_loop_schema(const sweep::Plan& plan) {
   cube::Schema s = baseline_schema(plan);
-  std::string coords;
-  for (const auto& v : s.variables)
-    if (v.name == "case_start") coords = v.coordinates;
   auto add = [&](std::string name, std::vector<std::string> trailing, std::string units, std::string ln,
                  cube::Variable::Type type = cube::Variable::Type::f64) {
-    cube::Variable v;
-    v.name = std::move(name);
-    v.dims = s.case_dims;
-    v.dims.insert(v.dims.end(), trailing.begin(), trailing.end());
-    v.type = type;
-    v.units = std::move(units);
-    v.long_name = std::move(ln);
-    v.coordinates = coords;
-    s.variables.push_back(std::move(v));
+    add_case_variable(s, std::move(name), std::move(trailing), std::move(units), std::move(ln), type);
   };
   const char* of_base = " of the case's baseline (same configuration, no actuator, trimmed)";
   add("baseline_hub_loads_4p_nd", {"component", "reim"}, "1", std::string("N_b/rev hub loads") + of_base);

@@ -9,24 +9,15 @@ namespace rs::runner {
 
 cube::Schema sensitivity_schema(const sweep::Plan& plan) {
   cube::Schema s = baseline_schema(plan);
-  std::string coords;
-  for (const auto& v : s.variables)
-    if (v.name == "case_start") coords = v.coordinates;
   std::vector<std::string> out(control::kHubOutputNames.begin(), control::kHubOutputNames.end());
   std::vector<std::string> in(control::kControlInputNames.begin(), control::kControlInputNames.end());
   s.dimensions.push_back({"output", "", "N_b/rev hub load, cosine or sine part (z)", {}, out, 0});
   s.dimensions.push_back({"input", "", "control harmonic amplitude (u, seed 5.24)", {}, in, 0});
   std::vector<double> harmonics(control::kControlHarmonics.begin(), control::kControlHarmonics.end());
   s.dimensions.push_back({"control_harmonic", "1", "control harmonic N, per revolution", harmonics, {}, 0});
-  auto add = [&](std::string name, std::vector<std::string> trailing, std::string units, std::string ln) {
-    cube::Variable v;
-    v.name = std::move(name);
-    v.dims = s.case_dims;
-    v.dims.insert(v.dims.end(), trailing.begin(), trailing.end());
-    v.units = std::move(units);
-    v.long_name = std::move(ln);
-    v.coordinates = coords;
-    s.variables.push_back(std::move(v));
+  auto add = [&](std::string name, std::vector<std::string> trailing, std::string units, std::string ln,
+                 cube::Variable::Type type = cube::Variable::Type::f64) {
+    add_case_variable(s, std::move(name), std::move(trailing), std::move(units), std::move(ln), type);
   };
   add("T", {"output", "input"}, "1",
       "sensitivity dz/du of the nondimensional N_b/rev hub loads to the control harmonics (per unit of full "
