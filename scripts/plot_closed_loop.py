@@ -23,26 +23,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-import xarray as xr  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cube_selection import Usage, open_study, run, select  # noqa: E402
 
 OWN = ("saturation_power_kw", "actuator", "mu")
-
-
-def fail(msg):
-    print(f"plot_closed_loop: {msg}", file=sys.stderr)
-    sys.exit(2)
-
-
-def select(ds, items):
-    sel = {}
-    for item in items:
-        if "=" not in item:
-            fail(f"--select {item}: expected dim=value")
-        dim, text = item.split("=", 1)
-        if dim not in ds.dims:
-            fail(f"--select {item}: the cube has no dimension '{dim}' (it has: {', '.join(ds.dims)})")
-        sel[dim] = text if ds[dim].dtype.kind in "OUS" else float(text)
-    return ds.sel(sel)
 
 
 def u_cont(u, psi):
@@ -55,18 +40,13 @@ def main():
     ap.add_argument("-o", "--output", help="prefix of the PNG files (default: the cube's name)")
     ap.add_argument("--select", action="append", default=[], metavar="DIM=VALUE")
     args = ap.parse_args()
-    if not os.path.exists(args.cube):
-        fail(f"{args.cube}: no such file")
-    ds = xr.open_dataset(args.cube)
-    if ds.attrs.get("study") != "closed_loop":
-        fail(f"{args.cube}: not a closed-loop study cube (study = {ds.attrs.get('study')!r})")
-    ds = select(ds, args.select)
+    ds = select(open_study(args.cube, "closed_loop"), args.select)
     dims = list(ds["vibration_objective_nd"].dims)
     free = [d for d in dims if d not in OWN]
     if free:
-        fail(f"fix these axes with --select: {', '.join(f'{d}=...' for d in free)}")
+        raise Usage(f"fix these axes with --select: {', '.join(f'{d}=...' for d in free)}")
     if len(dims) > 1:
-        fail(f"plot one of {', '.join(dims)} at a time: fix the others with --select")
+        raise Usage(f"plot one of {', '.join(dims)} at a time: fix the others with --select")
     prefix = args.output or os.path.splitext(args.cube)[0]
     ok = ds["case_status"] == 0
     written = []
@@ -151,4 +131,4 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    run(main, "plot_closed_loop")

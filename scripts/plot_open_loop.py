@@ -22,6 +22,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cube_selection import Usage, open_study, run, select  # noqa: E402
+
 COMPONENTS = {
     "Fx": "longitudinal shear",
     "Fy": "lateral shear",
@@ -32,43 +35,20 @@ COMPONENTS = {
 }
 
 
-def fail(msg):
-    print(f"plot_open_loop: {msg}", file=sys.stderr)
-    sys.exit(2)
-
-
-def parse_select(items, ds):
-    sel = {}
-    for item in items:
-        if "=" not in item:
-            fail(f"--select {item}: expected dim=value")
-        dim, text = item.split("=", 1)
-        if dim not in ds.dims:
-            fail(f"--select {item}: the cube has no dimension '{dim}' (it has: {', '.join(ds.dims)})")
-        coord = ds[dim].values
-        value = text if coord.dtype.kind in "OUS" else float(text)
-        sel[dim] = value
-    return sel
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("cube")
     ap.add_argument("-o", "--output", help="prefix of the PNG files (default: the cube's name)")
     ap.add_argument("--select", action="append", default=[], metavar="DIM=VALUE")
     args = ap.parse_args()
-    if not os.path.exists(args.cube):
-        fail(f"{args.cube}: no such file")
-    ds = xr.open_dataset(args.cube)
-    if ds.attrs.get("study") != "open_loop":
-        fail(f"{args.cube}: not an open-loop study cube (study = {ds.attrs.get('study')!r})")
+    ds = open_study(args.cube, "open_loop")
     if "phase_offset_deg" not in ds.dims:
-        fail(f"{args.cube}: needs a phase_offset_deg axis (a grid over actuator.phase_offset_deg)")
-    ds = ds.sel(parse_select(args.select, ds))
+        raise Usage(f"{args.cube}: needs a phase_offset_deg axis (a grid over actuator.phase_offset_deg)")
+    ds = select(ds, args.select)
     case_dims = [d for d in ds["vibration_objective_nd"].dims]
     free = [d for d in case_dims if d not in ("phase_offset_deg", "harmonic")]
     if free:
-        fail(f"fix the other axes with --select: {', '.join(f'{d}=...' for d in free)}")
+        raise Usage(f"fix the other axes with --select: {', '.join(f'{d}=...' for d in free)}")
     if "harmonic" not in ds.dims:
         # One harmonic, the base's: read it from the resolved base configuration the cube records.
         m = re.search(r"^harmonic\s*=\s*(\d+)", ds.attrs.get("resolved_base_toml", ""), re.M)
@@ -128,4 +108,4 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    run(main, "plot_open_loop")

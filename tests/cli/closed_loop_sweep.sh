@@ -64,6 +64,13 @@ for v in ("control", "vibration_objective_nd", "trim"):
     assert np.array_equal(one[v].values, ds[v].values), v
 PY
 
+SRC="$2"
+$PY "$SRC/scripts/plot_closed_loop.py" cl.h5 --select hhc=classical -o cl >plot.out 2>plot.err ||
+  fail "plot_closed_loop exited $?: $(cat plot.err)"
+for f in cl_saturation.png cl_signals.png; do
+  [ "$(head -c 4 "$f" | od -An -c | tr -d ' ')" = "211PNG" ] || fail "$f is not a PNG"
+done
+
 cat >bad.toml <<'TOML'
 [sweep]
 study = "closed_loop"

@@ -93,6 +93,16 @@ assert np.all(np.abs(r["CT_change_pct"].values) < 0.5), r["CT_change_pct"].value
 assert np.all(r["trim_residual_nd"].values < 1e-3), r["trim_residual_nd"].values
 PY
 
+# The seed's Fig. 6.3 plots from the cube (PNG files, PNG signature).
+SRC="$2"
+$PY "$SRC/scripts/plot_open_loop.py" hold.h5 --select amplitude=0.5 -o hold >plot.out 2>plot.err ||
+  fail "plot_open_loop exited $?: $(cat plot.err)"
+for f in hold_hub_planes.png hold_objective_power.png; do
+  [ "$(head -c 4 "$f" | od -An -c | tr -d ' ')" = "211PNG" ] || fail "$f is not a PNG"
+done
+$PY "$SRC/scripts/plot_open_loop.py" hold.h5 >/dev/null 2>plot2.err && fail "plot_open_loop with a free axis succeeded"
+grep -q "amplitude=" plot2.err || fail "plot_open_loop message: $(cat plot2.err)"
+
 # The device as an axis: one baseline (no actuator) for both; the flap uses no jet power.
 cat >device.toml <<'TOML'
 [sweep]
