@@ -115,7 +115,10 @@ def main():
         point = ds.isel({dims[0]: k})
         if int(point["case_status"]) != 0:
             continue
-        ax.plot(np.degrees(psi), u_cont(point["control"].values, psi), label=f"{dims[0]} = {lab}")
+        line, = ax.plot(np.degrees(psi), u_cont(point["control"].values, psi), label=f"{dims[0]} = {lab}")
+        if "control_signal_discrete" in point and np.isfinite(point["control_signal_discrete"].values).any():
+            ax.step(point["azimuth_deg"].values, point["control_signal_discrete"].values, where="mid",
+                    color=line.get_color(), alpha=0.45, lw=0.8, label=f"{dims[0]} = {lab}, discrete")
     ax.set_xlabel("blade azimuth [deg]")
     ax.set_ylabel("u_cont (+ suction side, - pressure side)")
     ax.set_xticks(np.arange(0, 361, 90))

@@ -1,8 +1,12 @@
 #include "engine/case/closed_loop.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <numbers>
 #include <stdexcept>
 
+#include "engine/actuators/jet_command.hpp"
 #include "engine/case/control_runs.hpp"
 #include "engine/control/hhc_controller.hpp"
 #include "engine/control/jet_power.hpp"
@@ -79,6 +83,10 @@ ClosedLoopResult run_closed_loop(const CaseConfig& cfg_in, const ClosedLoopOptio
   control::HhcOptions ho;
   ho.version = cc.hhc == HhcMode::adaptive ? control::HhcVersion::Adaptive : control::HhcVersion::Classical;
   ho.weights.R = cc.control_weight * Eigen::MatrixXd::Identity(8, 8);
+  const double q[6] = {cc.q_fx, cc.q_fy, cc.q_fz, cc.q_mx, cc.q_my, cc.q_mz};
+  Eigen::VectorXd qd(12);
+  for (int k = 0; k < 12; ++k) qd[k] = q[k / 2];
+  ho.weights.Q = qd.asDiagonal();
   ho.limit = res.limit;
   control::HhcController ctrl(res.sensitivity.T, ho);
   CaseResult last = res.baseline;
@@ -123,10 +131,22 @@ ClosedLoopResult run_closed_loop(const CaseConfig& cfg_in, const ClosedLoopOptio
   add_power(res, res.final, res.vibration_reduction_pct, res.jet_power_kw, res.power_penalty_drag_pct,
             res.power_penalty_actuation_pct);
 
+  {
+    const actuators::JetCommand command(with_control(cfg, u).actuator);
+    for (int k = 0; k < 360; ++k) res.signal.push_back(command(k * std::numbers::pi / 180.0));
+  }
   // 5. Discrete jets, held at the final trim from the final state.
   if (cc.discrete_rerun && cfg.actuator.kind == ActuatorKind::afc &&
       !actuation_signal_is_zero(with_control(cfg, u).actuator)) {
     CaseResult d = run_at_control(cfg, res.final, u, true);
+    const CaseConfig dc = with_control(cfg, u, true);
+    const actuators::JetCommand pulses(dc, actuators::AfcSchedule::load(dc.actuator.afc_table));
+    const double tick = dc.actuator.discrete_clock_deg;
+    const auto& levels = pulses.levels();
+    for (int k = 0; k < 360; ++k) {
+      const auto tick_of = static_cast<std::size_t>(std::floor(k / tick));
+      res.signal_discrete.push_back(pulses.strength() * levels[std::min(tick_of, levels.size() - 1)]);
+    }
     res.revolutions += d.revolutions;
     // Pulsed jets make the response periodic only to about the integrator's tolerance: at the small
     // hub loads HHC leaves, that can stay above solver.periodic_tol. The rerun is then kept, as the

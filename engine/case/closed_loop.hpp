@@ -55,6 +55,10 @@ struct ClosedLoopResult {
   CaseResult final;  // at the final control: retrimmed with control.retrim, else the last update's run
   std::optional<CaseResult> discrete;  // the discrete-jet rerun (AFC with control.discrete_rerun)
   bool discrete_periodic = true;       // false: its values are those of its last revolution
+  // The jets' command u_cont over one revolution at psi = k deg, k = 0 ... 359 (seed Figs. 6.13, 6.20):
+  // of the final control, and of its discrete jets (empty without the rerun): the level of the
+  // modulator tick holding psi, times the jets' strength (the value each switching ramp reaches).
+  std::vector<double> signal, signal_discrete;
   std::string discrete_note;           // why not periodic
   control::FdSensitivity sensitivity;  // T (12 x 8), z0, steps, stencil, linearity, evaluations
   Eigen::MatrixXd T_final;             // the controller's T at the end (adaptive: the RLS estimate)

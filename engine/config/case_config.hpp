@@ -165,18 +165,20 @@ inline bool actuator_is_off(const ActuatorConfig& a) {
 }
 
 // Higher-harmonic control of the actuator's harmonics u2c ... u5s (seed ch. 5, 6.4-6.5) and the
-// finite-difference sensitivity T = dz/du it starts from. The weights are Q = I on the 12 N_b/rev hub
-// loads and R = control_weight I on the 8 harmonics (seed 5.4).
+// finite-difference sensitivity T = dz/du it starts from. The weights are Q = diag(q_fx ... q_mz) on
+// the 12 N_b/rev hub loads (default I) and R = control_weight I on the 8 harmonics (seed 5.4).
 struct ControlConfig {
   HhcMode hhc = HhcMode::none;
   FdStencil fd_stencil = FdStencil::central;
   double fd_step = 0.1;                       // perturbation of each harmonic, fraction of full strength
   std::optional<double> saturation_power_kw;  // jet-power limit per blade (unset: full strength, 3.6 kW)
   double control_weight = 0.0;                // R = control_weight I
-  int max_updates = 20;                       // control updates before the loop gives up
-  double update_tol = 1e-3;                   // stop when |du| < update_tol (fraction of full strength)
-  bool retrim = true;                         // trim again with the final control on (seed 5.1.2)
-  bool discrete_rerun = true;                 // AFC: run the final control again as discrete jets (5.4)
+  // Q = diag of these weights on each component's N_b/rev cosine and sine (default 1: Q = I)
+  double q_fx = 1.0, q_fy = 1.0, q_fz = 1.0, q_mx = 1.0, q_my = 1.0, q_mz = 1.0;
+  int max_updates = 20;        // control updates before the loop gives up
+  double update_tol = 1e-3;    // stop when |du| < update_tol (fraction of full strength)
+  bool retrim = true;          // trim again with the final control on (seed 5.1.2)
+  bool discrete_rerun = true;  // AFC: run the final control again as discrete jets (5.4)
 };
 
 struct CaseConfig {

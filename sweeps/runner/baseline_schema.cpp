@@ -72,6 +72,19 @@ cube::Schema baseline_schema(const sweep::Plan& plan) {
       {}};
   s.variables.push_back(start);
   s.attributes.push_back({"study", plan.spec.study_name});
+  // Where the actuators' data come from (the keys are not sweepable: one answer per cube).
+  const ActuatorConfig& a = plan.base.actuator;
+  s.attributes.push_back(
+      {"actuator_tables",
+       "jets' ROM: " +
+           (a.afc_table.empty()
+                ? std::string(
+                      "built-in table, a RECONSTRUCTION from the trends the seed reports, not its CFD "
+                      "(data/afc_rom_reconstructed.csv)")
+                : a.afc_table) +
+           "; microflap increments: " +
+           (a.microflap_table.empty() ? std::string("built-in ESTIMATE (physics-defaults.md)")
+                                      : a.microflap_table)});
   s.attributes.push_back({"sweep_name", plan.spec.name});
   s.attributes.push_back(
       {"trim_variable_note", "theta0 is the collective at 0.75 R; all trim angles in degrees"});

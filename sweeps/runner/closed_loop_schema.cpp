@@ -18,6 +18,9 @@ cube::Schema closed_loop_schema(const sweep::Plan& plan) {
                  cube::Variable::Type type = cube::Variable::Type::f64) {
     add_case_variable(s, std::move(name), std::move(trailing), std::move(units), std::move(ln), type);
   };
+  std::vector<double> azimuth(360);
+  for (int k = 0; k < 360; ++k) azimuth[k] = k;
+  s.dimensions.push_back({"azimuth_deg", "degree", "blade azimuth psi", azimuth, {}, 0});
   using T = cube::Variable::Type;
   add("baseline_hub_loads_4p_nd", {"component", "reim"}, "1",
       "N_b/rev hub loads of the baseline (no control)");
@@ -46,6 +49,12 @@ cube::Schema closed_loop_schema(const sweep::Plan& plan) {
       "1: the discrete-jet rerun reached a periodic response; 0: its values are its last revolution's",
       T::i8);
   add("power_penalty_drag_discrete_pct", {}, "percent", "change of main rotor power with discrete jets");
+  add("control_signal", {"azimuth_deg"}, "1",
+      "final jet command u_cont(psi) over one revolution (+ suction side, - pressure side; microflap: its "
+      "command, delta = delta0 + (max/2) u_cont)");
+  add("control_signal_discrete", {"azimuth_deg"}, "1",
+      "the final control's discrete jets u(psi), mid-way through each modulator tick (NaN without the "
+      "rerun)");
   add("closed_loop_revolutions", {}, "1", "revolutions of the loop (updates, retrim, discrete rerun)");
   s.attributes.push_back({"control_note",
                           "HHC of seed ch. 5 from the trimmed baseline and T of each configuration; the "
@@ -92,6 +101,11 @@ void add_closed_loop_record(CaseRecord& rec, int status, const ClosedLoopResult*
   rec.numeric.push_back({"discrete_periodic", {disc && cl->discrete_periodic ? 1.0 : 0.0}});
   rec.numeric.push_back(
       {"power_penalty_drag_discrete_pct", {disc ? cl->power_penalty_drag_discrete_pct : nan}});
+  std::vector<double> sig(360, nan), sigd(360, nan);
+  if (ok && cl->signal.size() == 360) sig = cl->signal;
+  if (disc && cl->signal_discrete.size() == 360) sigd = cl->signal_discrete;
+  rec.numeric.push_back({"control_signal", sig});
+  rec.numeric.push_back({"control_signal_discrete", sigd});
   rec.numeric.push_back({"closed_loop_revolutions", {cl ? static_cast<double>(cl->revolutions) : 0.0}});
 }
 

@@ -59,6 +59,15 @@ for p_lim in ds["saturation_power_kw"].values:
         sig = sum(u[2 * k] * np.cos((k + 2) * psi) + u[2 * k + 1] * np.sin((k + 2) * psi) for k in range(4))
         assert np.abs(sig).max() <= u_lim * (1 + 1e-3), (p_lim, h, np.abs(sig).max(), u_lim)
 assert np.all(np.isnan(ds["vibration_reduction_discrete_pct"].values))  # control.discrete_rerun = false
+assert np.all(np.isnan(ds["control_signal_discrete"].values))
+# The stored command over the revolution is seed 5.23 of the stored harmonics.
+k = np.radians(ds["azimuth_deg"].values)
+for p_lim in ds["saturation_power_kw"].values:
+    for h in ds["hhc"].values:
+        u = ds["control"].sel(saturation_power_kw=p_lim, hhc=h).values
+        ref = np.clip(sum(u[2 * n] * np.cos((n + 2) * k) + u[2 * n + 1] * np.sin((n + 2) * k) for n in range(4)), -1, 1)
+        got = ds["control_signal"].sel(saturation_power_kw=p_lim, hhc=h).values
+        assert np.allclose(got, ref, rtol=0, atol=1e-12), (p_lim, h)
 one = xr.open_dataset("cl1.h5")
 for v in ("control", "vibration_objective_nd", "trim"):
     assert np.array_equal(one[v].values, ds[v].values), v

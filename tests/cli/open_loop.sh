@@ -55,6 +55,7 @@ import numpy as np, xarray as xr
 for engine in ("h5netcdf", "netcdf4"):
     ds = xr.open_dataset("hold.h5", engine=engine)
     assert ds.attrs["study"] == "open_loop", ds.attrs
+    assert "RECONSTRUCTION" in ds.attrs["actuator_tables"], ds.attrs["actuator_tables"]
     for v in ("vibration_objective_change_pct", "rotor_power_change_pct", "CT_change_pct", "jet_power_kw",
               "cmu_avg", "baseline_hub_loads_4p_nd", "baseline_vibration_objective_nd",
               "hub_loads_4p_change_nd", "total_power_change_pct", "actuation_signal"):

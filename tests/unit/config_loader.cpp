@@ -49,7 +49,8 @@ namespace {
   X(actuator, discrete_strength) X(actuator, discrete_clock_deg)                                         \
   X(control, hhc) X(control, fd_stencil) X(control, fd_step) X(control, saturation_power_kw)             \
   X(control, control_weight) X(control, max_updates) X(control, update_tol) X(control, retrim)          \
-  X(control, discrete_rerun)                                                                             \
+  X(control, discrete_rerun) X(control, q_fx) X(control, q_fy) X(control, q_fz) X(control, q_mx)        \
+  X(control, q_my) X(control, q_mz)                                                                      \
   X(solver, rtol) X(solver, atol) X(solver, steps_per_rev) X(solver, max_revolutions)                    \
   X(solver, periodic_tol) X(solver, trim_tol) X(solver, max_trim_iterations) X(solver, max_case_seconds)                             \
   X(solver, trim_relaxation)
