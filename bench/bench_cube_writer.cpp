@@ -100,7 +100,9 @@ Result run_once(bool sampled, std::size_t cases, std::size_t group, bool with_jo
   auto writer = rs::cube::CubeWriter::create(cube_path, rs::runner::baseline_schema(plan), prov);
   fs::remove(cube_path + ".journal");
   std::optional<rs::runner::Journal> journal;
-  if (with_journal) journal.emplace(rs::runner::Journal::create(cube_path + ".journal", plan.fingerprint));
+  if (with_journal)
+    journal.emplace(
+        rs::runner::Journal::create(cube_path + ".journal", {plan.fingerprint, "bench", plan.size()}));
   std::vector<std::pair<std::size_t, int>> uncommitted;
   auto last_commit = Clock::now();
 
@@ -133,7 +135,7 @@ Result run_once(bool sampled, std::size_t cases, std::size_t group, bool with_jo
     const bool due =
         journal ? std::chrono::duration<double>(t1 - last_commit).count() >= 0.2 : (k + 1) % group == 0;
     if (due || k + 1 == n) {
-      writer.flush();
+      writer.sync();  // as the runner commits: values synced, then their journal lines
       if (journal) journal->commit(uncommitted);
       uncommitted.clear();
       last_commit = Clock::now();
@@ -142,7 +144,7 @@ Result run_once(bool sampled, std::size_t cases, std::size_t group, bool with_jo
     }
   }
   writer.set_attribute("finished_utc", "2024-01-01T00:01:00Z");
-  writer.flush();
+  writer.close();
   res.hwm_kb = static_cast<double>(status_kb("VmHWM:"));
   res.write_us = 1e6 * write_s / static_cast<double>(n);
   res.flush_ms = flushes ? 1e3 * flush_s / static_cast<double>(flushes) : 0.0;

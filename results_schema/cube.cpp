@@ -2,16 +2,24 @@
 
 #include <hdf5.h>
 #include <hdf5_hl.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
+
+#include "results_schema/durable_files.hpp"
+#include "results_schema/space_reserve.hpp"
 
 namespace rs::cube {
 namespace {
@@ -59,14 +67,40 @@ class Hid {
   throw std::runtime_error("cube " + path + ": " + what);
 }
 
+// The errno an HDF5 file driver recorded in the calling thread's error stack ("..., errno = 28,
+// error message = 'No space left on device', ..."), or 0.
+herr_t find_errno(unsigned, const H5E_error2_t* e, void* out) {
+  if (e && e->desc) {
+    if (const char* p = std::strstr(e->desc, "errno = ")) *static_cast<int*>(out) = std::atoi(p + 8);
+  }
+  return 0;
+}
+int hdf5_errno() {
+  int err = 0;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, find_errno, &err);
+  return err;
+}
+
+// A failed HDF5 call: a CubeIoError when the file system is full (or another system error stopped
+// the driver), a plain error otherwise.
+[[noreturn]] void fail_call(const std::string& path, const std::string& what) {
+  const int err = hdf5_errno();
+  if (is_no_space(err))
+    throw CubeIoError(no_space_message(path) + " (cube " + path + ": " + what + ")", true);
+  if (err != 0) throw CubeIoError("cube " + path + ": " + what + ": " + std::strerror(err), false);
+  fail(path, what);
+}
+
 Hid check(hid_t id, Hid::Closer c, const std::string& path, const std::string& what) {
-  if (id < 0) fail(path, what);
+  if (id < 0) fail_call(path, what);
   return Hid(id, c);
 }
 void check(herr_t rc, const std::string& path, const std::string& what) {
-  if (rc < 0) fail(path, what);
+  if (rc < 0) fail_call(path, what);
 }
 
+// HDF5 (Debian's build is thread-safe) keeps its error-printing setting per thread: every entry point
+// that can run on a worker thread silences it again.
 void quiet_hdf5() {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
 }
@@ -458,8 +492,13 @@ struct VarIo {
 struct CubeWriter::Impl {
   std::string path;
   Schema schema;
-  std::string fingerprint;
+  std::string fingerprint, run_id;
   Hid file;
+  SpaceReserve reserve;          // PATH.reserve: room for the last flush (space_reserve.hpp)
+  std::size_t cache_bytes = 0;   // the raw-data chunk caches of all variables: what a flush may write
+  bool broken = false;           // an I/O error happened: nothing more is written
+  std::optional<bool> salvaged;  // salvage() was tried: did the file become whole again
+  bool closed = false;
   std::vector<VarIo> io;                        // in schema order
   std::map<std::string, std::size_t> io_index;  // variable name -> io
   std::map<std::string, std::size_t> dim_len;
@@ -532,13 +571,47 @@ struct CubeWriter::Impl {
   }
   // Raw-data chunk cache of one variable: a few of its chunks (the ones being filled; cases arrive
   // nearly in case_id order), not HDF5's default 1 MiB per dataset, so memory stays small and flat.
-  Hid chunk_cache_dapl(const Variable& v, const std::vector<hsize_t>& chunk) const {
+  Hid chunk_cache_dapl(const Variable& v, const std::vector<hsize_t>& chunk) {
     std::size_t bytes = element_bytes(v);
     for (hsize_t c : chunk) bytes *= static_cast<std::size_t>(c);
+    const std::size_t cache = std::max<std::size_t>(4 * bytes, 4096);
+    cache_bytes += cache;
     Hid dapl(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose);
-    check(H5Pset_chunk_cache(dapl, 101, std::max<std::size_t>(4 * bytes, 4096), 0.75), path,
-          "set chunk cache of " + v.name);
+    check(H5Pset_chunk_cache(dapl, 101, cache, 0.75), path, "set chunk cache of " + v.name);
     return dapl;
+  }
+  // What the last flush after a full disk may have to write: every dirty chunk of every variable,
+  // the metadata cache, new global-heap collections (strings), twice over; at least 4 MiB.
+  std::size_t reserve_bytes() const {
+    return std::max<std::size_t>(4u << 20, 2 * (cache_bytes + kMetadataCacheBytes + (1u << 20)));
+  }
+  void claim_reserve() { reserve = SpaceReserve::claim(path + ".reserve", reserve_bytes()); }
+
+  void usable() const {
+    if (broken) throw CubeIoError("cube " + path + ": not written after an earlier I/O error", false);
+  }
+  // Runs an HDF5 call that writes; a failure marks the writer broken before it throws.
+  template <class F>
+  void writing(F&& f) {
+    usable();
+    quiet_hdf5();
+    try {
+      f();
+    } catch (...) {
+      broken = true;
+      throw;
+    }
+  }
+  void fsync_file() {
+    void* handle = nullptr;
+    check(H5Fget_vfd_handle(file, H5P_DEFAULT, &handle), path, "file handle");
+    const int fd = *static_cast<int*>(handle);  // the sec2 driver's descriptor
+    if (::fsync(fd) != 0) {
+      const int err = errno;
+      throw CubeIoError(is_no_space(err) ? no_space_message(path) + " (cube " + path + ": sync)"
+                                         : "cube " + path + ": sync: " + std::strerror(err),
+                        is_no_space(err));
+    }
   }
 };
 
@@ -546,9 +619,11 @@ CubeWriter::CubeWriter(std::unique_ptr<Impl> p) : impl_(std::move(p)) {}
 CubeWriter::CubeWriter(CubeWriter&&) noexcept = default;
 CubeWriter& CubeWriter::operator=(CubeWriter&&) noexcept = default;
 CubeWriter::~CubeWriter() {
-  if (impl_ && impl_->file >= 0) {
-    impl_->io.clear();
-    H5Fflush(impl_->file, H5F_SCOPE_GLOBAL);
+  if (!impl_ || impl_->closed) return;
+  try {
+    close();
+  } catch (const std::exception&) {
+    // A destructor cannot report; close() is the call that does.
   }
 }
 
@@ -596,16 +671,40 @@ CubeWriter CubeWriter::create(const std::string& path, const Schema& schema, con
   } catch (const std::exception& e) {
     fail(path, e.what());
   }
+  std::error_code ec;
+  if (std::filesystem::exists(std::filesystem::symlink_status(path, ec)))
+    fail(path, "cannot create: it already exists");
   auto impl = std::make_unique<Impl>();
   impl->path = path;
   impl->schema = schema;
   impl->fingerprint = prov.plan_fingerprint;
+  impl->run_id = prov.run_id;
   impl->index_schema();
+  // Built under a temporary name (a leftover of a creation killed half-way is overwritten) and
+  // renamed into place complete: a kill at any moment leaves PATH absent or whole.
+  const std::string building = path + ".creating";
+  try {
+    build_cube(*impl, building, schema, prov);
+    impl->claim_reserve();
+    durable_rename(building, path);
+  } catch (...) {
+    impl->io.clear();
+    impl->file.reset();
+    ::unlink(building.c_str());
+    impl->reserve.release();
+    throw;
+  }
+  return CubeWriter(std::move(impl));
+}
 
+void CubeWriter::build_cube(Impl& impl_ref, const std::string& file_name, const Schema& schema,
+                            const Provenance& prov) {
+  Impl* impl = &impl_ref;
+  const std::string& path = impl->path;
   Hid fcpl = tracked(H5P_FILE_CREATE);
   Hid fapl = make_fapl();
-  impl->file = check(H5Fcreate(path.c_str(), H5F_ACC_EXCL, fcpl, fapl), H5Fclose, path,
-                     "cannot create (does it already exist, is the folder writable?)");
+  impl->file = check(H5Fcreate(file_name.c_str(), H5F_ACC_TRUNC, fcpl, fapl), H5Fclose, path,
+                     "cannot create (is the folder writable?)");
   hid_t f = impl->file;
 
   // Global attributes.
@@ -622,7 +721,9 @@ CubeWriter CubeWriter::create(const std::string& path, const Schema& schema, con
   write_string_attr(f, "started_utc", prov.started_utc, path);
   write_string_attr(f, "plan_fingerprint", prov.plan_fingerprint, path);
   write_string_attr(f, "hdf5_version", hdf5_version(), path);
+  if (!prov.run_id.empty()) write_string_attr(f, "run_id", prov.run_id, path);
   for (const auto& [k, v] : schema.attributes) write_string_attr(f, k, v, path);
+  for (const auto& [k, v] : prov.attributes) write_string_attr(f, k, v, path);
 
   Hid dcpl_plain = tracked(H5P_DATASET_CREATE);
   {
@@ -696,7 +797,12 @@ CubeWriter CubeWriter::create(const std::string& path, const Schema& schema, con
     Hid space(H5Screate_simple(static_cast<int>(shape.size()), shape.data(), nullptr), H5Sclose);
     Hid dcpl = tracked(H5P_DATASET_CREATE);
     H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data());
-    H5Pset_fill_time(dcpl, H5D_FILL_TIME_IFSET);
+    // Every chunk is allocated (and filled) now, so that writing a case later changes raw data in
+    // place and no chunk index: a kill between flushes cannot leave an index half on disk, and a
+    // cube that does not fit the disk fails here, before any case is computed. (HDF5 1.10.8 cannot
+    // read a VL-string fill out of an unallocated chunk either.)
+    H5Pset_alloc_time(dcpl, H5D_ALLOC_TIME_EARLY);
+    H5Pset_fill_time(dcpl, H5D_FILL_TIME_ALLOC);
     Hid ftype;
     hid_t ft;
     const char* empty = "";
@@ -704,9 +810,6 @@ CubeWriter CubeWriter::create(const std::string& path, const Schema& schema, con
       ftype = vl_string_type();
       ft = ftype;
       H5Pset_fill_value(dcpl, ft, &empty);
-      // HDF5 1.10.8 cannot read a VL-string fill out of an unallocated chunk: write the "" fill up front.
-      H5Pset_alloc_time(dcpl, H5D_ALLOC_TIME_EARLY);
-      H5Pset_fill_time(dcpl, H5D_FILL_TIME_ALLOC);
     } else {
       ft = file_type(v.type);
       std::vector<unsigned char> fb = convert(v, {default_fill(v)});
@@ -753,7 +856,7 @@ CubeWriter CubeWriter::create(const std::string& path, const Schema& schema, con
   }
   scales.clear();
   check(H5Fflush(f, H5F_SCOPE_GLOBAL), path, "flush");
-  return CubeWriter(std::move(impl));
+  impl->fsync_file();
 }
 
 CubeWriter CubeWriter::open(const std::string& path) {
@@ -774,9 +877,11 @@ CubeWriter CubeWriter::open(const std::string& path) {
     fail(path, std::string("cannot read the schema back: ") + e.what());
   }
   impl->fingerprint = read_string_attr(impl->file, "plan_fingerprint").value_or("");
+  impl->run_id = read_string_attr(impl->file, "run_id").value_or("");
   impl->index_schema();
   impl->make_dxpl();
   impl->open_datasets();
+  impl->claim_reserve();
   return CubeWriter(std::move(impl));
 }
 
@@ -784,6 +889,13 @@ void CubeWriter::write_case(std::span<const std::size_t> index,
                             const std::vector<std::pair<std::string, std::vector<double>>>& numeric,
                             const std::vector<std::pair<std::string, std::string>>& strings) {
   Impl& m = *impl_;
+  m.usable();
+  quiet_hdf5();
+  // A failed write leaves HDF5's caches dirty with what it could not write: nothing more goes in.
+  auto write_failed = [&m](const std::string& what) {
+    m.broken = true;
+    fail_call(m.path, what);
+  };
   const auto& cd = m.schema.case_dims;
   if (index.size() != cd.size())
     fail(m.path, "write_case: index has " + std::to_string(index.size()) + " entries, expected " +
@@ -817,7 +929,7 @@ void CubeWriter::write_case(std::span<const std::size_t> index,
       data = m.buf.data();
     }
     if (H5Dwrite(io.dataset, mem_type(v.type), io.mem_space, io.file_space, m.dxpl, data) < 0)
-      fail(m.path, "write " + name);
+      write_failed("write " + name);
   };
   const std::vector<double>* status = nullptr;
   for (const auto& [name, x] : numeric) {
@@ -834,18 +946,178 @@ void CubeWriter::write_case(std::span<const std::size_t> index,
     select(io);
     const char* p = s.c_str();
     if (H5Dwrite(io.dataset, m.vl_string, io.mem_space, io.file_space, m.dxpl, &p) < 0)
-      fail(m.path, "write " + name);
+      write_failed("write " + name);
   }
   if (status) write_numeric("case_status", *status);  // the in-file commit marker goes last
 }
 
+void CubeWriter::write_status(std::span<const std::size_t> index, std::int8_t status) {
+  write_case(index, {{"case_status", {static_cast<double>(status)}}}, {});
+}
+
 void CubeWriter::flush() {
-  check(H5Fflush(impl_->file, H5F_SCOPE_GLOBAL), impl_->path, "flush");
+  Impl& m = *impl_;
+  m.writing([&] { check(H5Fflush(m.file, H5F_SCOPE_GLOBAL), m.path, "flush"); });
+}
+
+void CubeWriter::sync() {
+  Impl& m = *impl_;
+  m.writing([&] {
+    check(H5Fflush(m.file, H5F_SCOPE_GLOBAL), m.path, "flush");
+    m.fsync_file();
+  });
+}
+
+void CubeWriter::snapshot(const std::string& to) {
+  Impl& m = *impl_;
+  m.writing([&] { check(H5Fflush(m.file, H5F_SCOPE_GLOBAL), m.path, "flush"); });
+  // After the flush the file on disk is a whole HDF5 file, and it stays so while this serial writer
+  // copies it: nothing else writes it.
+  durable_copy(m.path, to);
+}
+
+bool CubeWriter::salvage() {
+  Impl& m = *impl_;
+  m.broken = true;
+  if (m.salvaged) return *m.salvaged;
+  if (m.closed) return false;
+  m.salvaged = false;
+  m.reserve.release();
+  quiet_hdf5();
+  // The dirty cache entries HDF5 could not write are still dirty: with the reserve's room this flush
+  // writes them, and the file on disk is whole again (holding some cases not yet journaled, which a
+  // resume recomputes).
+  try {
+    check(H5Fflush(m.file, H5F_SCOPE_GLOBAL), m.path, "flush");
+    m.fsync_file();
+    m.salvaged = true;
+  } catch (const std::exception&) {
+  }
+  return *m.salvaged;
+}
+
+void CubeWriter::close() {
+  Impl& m = *impl_;
+  if (m.closed) return;
+  quiet_hdf5();
+  std::optional<CubeIoError> error;
+  if (!m.broken) {
+    try {
+      check(H5Fflush(m.file, H5F_SCOPE_GLOBAL), m.path, "flush");
+      m.fsync_file();
+    } catch (const CubeIoError& e) {
+      error = e;
+    } catch (const std::exception& e) {
+      error = CubeIoError(e.what(), false);
+    }
+  }
+  // A flush that failed leaves entries HDF5 must still write before it can close the file.
+  if (m.broken || error) salvage();
+  m.closed = true;
+  m.io.clear();
+  m.dxpl.reset();
+  m.vl_string.reset();
+  m.file.reset();
+  m.reserve.release();
+  if (error) throw *error;
 }
 
 void CubeWriter::set_attribute(const std::string& name, const std::string& value) {
-  if (name == kMarkerAttr) fail(impl_->path, "set_attribute: " + name + " is reserved");
-  write_string_attr(impl_->file, name, value, impl_->path);
+  Impl& m = *impl_;
+  if (name == kMarkerAttr) fail(m.path, "set_attribute: " + name + " is reserved");
+  m.writing([&] { write_string_attr(m.file, name, value, m.path); });
+}
+
+std::vector<std::int8_t> CubeWriter::case_status() const {
+  const Impl& m = *impl_;
+  quiet_hdf5();
+  const auto it = m.io_index.find("case_status");
+  if (it == m.io_index.end()) fail(m.path, "no case_status variable");
+  const VarIo& io = m.io[it->second];
+  std::size_t n = 1;
+  for (const auto& c : m.schema.case_dims) n *= m.dim_len.at(c);
+  std::vector<std::int8_t> out(n, kStatusPending);
+  check(H5Dread(io.dataset, H5T_NATIVE_INT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), m.path,
+        "read case_status");
+  return out;
+}
+
+void CubeWriter::clear_strings_except(const std::vector<bool>& keep) {
+  Impl& m = *impl_;
+  m.usable();
+  quiet_hdf5();
+  const auto& cd = m.schema.case_dims;
+  const std::size_t rank = cd.size();
+  std::vector<hsize_t> dims(rank);
+  std::size_t n = 1;
+  for (std::size_t i = 0; i < rank; ++i) n *= dims[i] = m.dim_len.at(cd[i]);
+  if (keep.size() != n)
+    fail(m.path, "clear_strings_except: " + std::to_string(keep.size()) + " flags for " + std::to_string(n) +
+                     " cases");
+  // The file format stores a variable-length element as its length (4 bytes) and a global-heap id
+  // (an address and a 4-byte index): all zero is the empty value, which refers to no heap object.
+  for (VarIo& io : m.io) {
+    if (io.var->type != Variable::Type::str) continue;
+    Hid dcpl(H5Dget_create_plist(io.dataset), H5Pclose);
+    std::vector<hsize_t> chunk(rank, 1);
+    if (H5Pget_layout(dcpl) != H5D_CHUNKED || H5Pget_chunk(dcpl, static_cast<int>(rank), chunk.data()) < 0)
+      fail(m.path, io.var->name + " is not chunked");
+    std::size_t per_chunk = 1;
+    for (hsize_t c : chunk) per_chunk *= c;
+    std::vector<hsize_t> origin(rank, 0), local(rank, 0);
+    std::vector<unsigned char> raw;
+    for (;;) {
+      hsize_t bytes = 0;
+      check(H5Dget_chunk_storage_size(io.dataset, origin.data(), &bytes), m.path,
+            "chunk size of " + io.var->name);
+      if (bytes > 0) {
+        if (bytes % per_chunk != 0)
+          fail(m.path, io.var->name + ": unexpected chunk size " + std::to_string(bytes));
+        const std::size_t elem = bytes / per_chunk;
+        raw.assign(bytes, 0);
+        std::uint32_t filters = 0;
+        check(H5Dread_chunk(io.dataset, H5P_DEFAULT, origin.data(), &filters, raw.data()), m.path,
+              "read chunk of " + io.var->name);
+        if (filters != 0) fail(m.path, io.var->name + ": a filtered string chunk");
+        bool changed = false;
+        std::fill(local.begin(), local.end(), 0);
+        for (std::size_t e = 0; e < per_chunk; ++e) {
+          std::size_t linear = 0;
+          bool inside = true;
+          for (std::size_t i = 0; i < rank; ++i) {
+            const hsize_t g = origin[i] + local[i];
+            inside = inside && g < dims[i];
+            linear = linear * static_cast<std::size_t>(dims[i]) + static_cast<std::size_t>(g);
+          }
+          unsigned char* p = raw.data() + e * elem;
+          if (inside && !keep[linear] && std::any_of(p, p + elem, [](unsigned char b) { return b != 0; })) {
+            std::fill(p, p + elem, 0);
+            changed = true;
+          }
+          for (std::size_t i = rank; i-- > 0;) {  // next element, row-major within the chunk
+            if (++local[i] < chunk[i]) break;
+            local[i] = 0;
+          }
+        }
+        if (changed)
+          m.writing([&] {
+            check(H5Dwrite_chunk(io.dataset, H5P_DEFAULT, 0, origin.data(), raw.size(), raw.data()), m.path,
+                  "write chunk of " + io.var->name);
+          });
+      }
+      std::size_t i = rank;  // next chunk, row-major over the chunk grid
+      while (i-- > 0) {
+        origin[i] += chunk[i];
+        if (origin[i] < dims[i]) break;
+        origin[i] = 0;
+      }
+      if (i == static_cast<std::size_t>(-1)) break;
+    }
+  }
+}
+
+std::string CubeWriter::run_id() const {
+  return impl_->run_id;
 }
 
 std::string CubeWriter::plan_fingerprint() const {

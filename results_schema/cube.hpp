@@ -23,6 +23,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -67,15 +68,34 @@ struct Schema {
 struct Provenance {
   std::string config_toml, cmdline, host, started_utc, engine_version, git_revision, libraries;
   std::string plan_fingerprint;
+  // Names the run that created the cube; its journal carries the same id, so a resume can tell its
+  // own cube (or an older copy of it) from another run's (attribute run_id).
+  std::string run_id;
+  std::vector<std::pair<std::string, std::string>> attributes;  // more global attributes, written at creation
+};
+
+// A cube file that cannot be written or synced (a full disk, a quota, a lost file system). Everything
+// synced before it is intact; `no_space` when the file system said ENOSPC or EDQUOT.
+struct CubeIoError : std::runtime_error {
+  bool no_space;
+  CubeIoError(const std::string& what, bool full) : std::runtime_error(what), no_space(full) {}
 };
 
 // One serial writer; HDF5 is not used concurrently. Its memory does not grow with the number of cases:
 // a fixed 256 KiB metadata cache, a raw-data chunk cache of a few chunks per variable, and small HDF5
 // free lists (process-wide, set by create() and open()). write_case() reuses dataspaces and
 // type-conversion buffers prepared once.
+//
+// Crash and full-disk consistency: create() builds the whole cube under PATH.creating and renames it
+// into place after a sync, so PATH is either absent or a complete, empty cube. Beside an open cube
+// lies PATH.reserve, a few MiB of disk claimed up front: when a write fails for want of space the
+// writer stops writing, gives the reserve back and syncs what it had, so the cube stays readable
+// with every case synced before (the runner's journal says which) and the run can resume once
+// there is room. The reserve is removed on close.
 class CubeWriter {
  public:
-  // Fails (std::runtime_error) if `path` exists or the schema is inconsistent.
+  // Fails (std::runtime_error; CubeIoError for I/O) if `path` exists or the schema is inconsistent;
+  // leaves nothing behind when it fails.
   static CubeWriter create(const std::string& path, const Schema&, const Provenance&);
   // Reopen for resume: reads the schema back; refuses a file that is not a rotorsweep cube.
   static CubeWriter open(const std::string& path);
@@ -87,9 +107,30 @@ class CubeWriter {
   void write_case(std::span<const std::size_t> index,
                   const std::vector<std::pair<std::string, std::vector<double>>>& numeric,
                   const std::vector<std::pair<std::string, std::string>>& strings);
+  // case_status of one case alone: the commit marker of a case whose other values are synced.
+  void write_status(std::span<const std::size_t> index, std::int8_t status);
   void flush();  // H5Fflush: after this returns, the written cases survive a kill -9 of the process
+  // flush() and fsync: after this returns, the written cases survive a power loss. Throws CubeIoError.
+  void sync();
+  // After a CubeIoError: stops writing for good, gives the disk reserve back and syncs what the
+  // file holds, so that it stays a readable cube. False when even that failed.
+  bool salvage();
+  // A copy of the cube as it stands (flushed, then copied whole to TO.part and renamed to TO): a
+  // file readers can open while this writer keeps the cube itself (HDF5 allows no reader beside a
+  // writer that is not SWMR, and SWMR cannot write the string variables). Throws CubeIoError.
+  void snapshot(const std::string& to);
+  // Flushes, syncs and closes; throws CubeIoError when that fails. The destructor closes quietly.
+  void close();
   void set_attribute(const std::string& name, const std::string& value);  // e.g. finished_utc
+  // case_status of every case, row-major over case_dims (what a resume reconciles with its journal).
+  std::vector<std::int8_t> case_status() const;
+  // Empties the string variables of every case not kept (keep: row-major over case_dims), without
+  // reading what they held. A kill between flushes can leave a case's string referring to heap
+  // storage that never reached the disk (HDF5 writes raw chunks before the heap on a flush); HDF5
+  // cannot overwrite such a value, so a resume clears the cases it will compute again first.
+  void clear_strings_except(const std::vector<bool>& keep);
   std::string plan_fingerprint() const;
+  std::string run_id() const;  // empty for a cube written before run ids
   const Schema& schema() const;
   const std::string& path() const;
 
@@ -100,6 +141,7 @@ class CubeWriter {
  private:
   struct Impl;
   explicit CubeWriter(std::unique_ptr<Impl>);
+  static void build_cube(Impl&, const std::string& file_name, const Schema&, const Provenance&);
   std::unique_ptr<Impl> impl_;
 };
 
@@ -117,6 +159,8 @@ struct CubeSummary {
   std::vector<VariableStats> stats;
 };
 
+// Reads and checks a cube: the datasets must have the schema's shapes and case_status only the values
+// 0, 1 and 2, else std::runtime_error naming the variable.
 CubeSummary inspect_cube(const std::string& path);
 std::string describe(const CubeSummary&);  // the text `rotorsweep inspect` prints
 

@@ -48,7 +48,9 @@ int main(int argc, char** argv) {
                     "0.1.0",
                     "abc123",
                     "demo",
-                    "fp-demo"};
+                    "fp-demo",
+                    "run-demo",
+                    {}};
     const std::vector<std::string> trim_vars{"theta_0", "theta_1c", "theta_1s"};
     if (mode == "grid") {
       {

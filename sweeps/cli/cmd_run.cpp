@@ -8,6 +8,8 @@
 
 #include "results_schema/cube.hpp"
 #include "sweeps/cli/commands.hpp"
+#include "sweeps/runner/run_status.hpp"
+#include "sweeps/runner/stop_signals.hpp"
 #include "sweeps/runner/sweep_runner.hpp"
 #include "sweeps/spec/plan.hpp"
 
@@ -15,7 +17,8 @@ namespace rs::cli {
 namespace {
 
 // The built-in default sweep: the trimmed baseline at the seed's four advance ratios.
-constexpr const char* kDefaultSpec = R"(# rotorsweep built-in default sweep: trimmed baseline, seed's advance ratios
+constexpr const char* kDefaultSpec =
+    R"(# rotorsweep built-in default sweep: trimmed baseline, seed's advance ratios
 [sweep]
 name = "default-baseline"
 study = "baseline"
@@ -42,6 +45,7 @@ std::string default_spec_path() {
 struct RunArgs {
   std::string spec, cube, events;
   int threads = 0, retry = 0;
+  double snapshot_s = runner::kDefaultSnapshotSeconds;
   bool resume = false, rerun_failed = false;
 };
 
@@ -51,15 +55,22 @@ void register_run_commands(CLI::App& app, int argc, char** argv) {
   auto a = std::make_shared<RunArgs>();
   std::string cmdline;
   for (int i = 0; i < argc; ++i) cmdline += (i ? " " : "") + std::string(argv[i]);
-  auto* run = app.add_subcommand("run", "run a sweep spec into a result cube (no SPEC: the built-in default sweep)");
+  auto* run =
+      app.add_subcommand("run", "run a sweep spec into a result cube (no SPEC: the built-in default sweep)");
   run->add_option("spec", a->spec, "sweep spec (TOML)");
   run->add_option("-o,--output", a->cube, "cube path (default: the spec's [sweep] output)");
-  run->add_option("--threads", a->threads, "worker threads (default: the spec's, else all cores)");
+  run->add_option("--threads", a->threads, "worker threads (default: the spec's, else all cores)")
+      ->check(CLI::Range(1, runner::kMaxThreads));
   run->add_flag("--resume", a->resume, "continue a killed or interrupted run of the same spec");
   run->add_flag("--rerun-failed", a->rerun_failed, "recompute only the cases recorded as failed");
-  run->add_option("--retry", a->retry, "extra attempts for a failed case");
+  run->add_option("--retry", a->retry, "extra attempts for a failed case (0-100)")
+      ->check(CLI::Range(0, runner::kMaxRetry));
   run->add_option("--events", a->events, "write case events as JSON lines to this file");
+  run->add_option("--snapshot-every", a->snapshot_s,
+                  "seconds between readable copies of the cube (CUBE.snapshot) while it runs; 0: none")
+      ->check(CLI::Range(0.0, 1e9));
   run->callback([a, cmdline] {
+    const runner::StopSignals signals;  // from here on a stop signal is a stop (exit 10), not a death
     const bool builtin = a->spec.empty();
     // The default job can be run again: it continues (or just reports) its own cube.
     const sweep::Plan plan = load_plan(builtin ? default_spec_path() : a->spec);
@@ -70,6 +81,7 @@ void register_run_commands(CLI::App& app, int argc, char** argv) {
     o.rerun_failed = a->rerun_failed;
     o.retry = a->retry;
     o.events = a->events;
+    o.snapshot_s = a->snapshot_s;
     o.cmdline = cmdline;
     int status = 0;
     try {
@@ -80,7 +92,8 @@ void register_run_commands(CLI::App& app, int argc, char** argv) {
       throw Exit(2, e.what());
     }
     std::printf("cube: %s\n", o.cube.c_str());
-    std::printf("open it with: python3 -c \"import xarray; print(xarray.open_dataset('%s'))\"\n", o.cube.c_str());
+    std::printf("open it with: python3 -c \"import xarray; print(xarray.open_dataset('%s'))\"\n",
+                o.cube.c_str());
     if (status == runner::kExitInterrupted)
       throw Exit(status, "interrupted: resubmit the same command with --resume");
   });
@@ -92,7 +105,8 @@ void register_run_commands(CLI::App& app, int argc, char** argv) {
     std::printf("%s: valid, %zu cases\n", a->spec.c_str(), plan.size());
   });
 
-  auto* pl = app.add_subcommand("plan", "print a sweep's cases, shared prerequisites, run time and cube size");
+  auto* pl =
+      app.add_subcommand("plan", "print a sweep's cases, shared prerequisites, run time and cube size");
   pl->add_option("spec", a->spec, "sweep spec (TOML)")->required();
   pl->callback([a] { std::printf("%s", sweep::describe_plan(load_plan(a->spec)).c_str()); });
 
@@ -100,6 +114,10 @@ void register_run_commands(CLI::App& app, int argc, char** argv) {
   in->add_option("cube", a->cube, "result cube (HDF5)")->required();
   in->callback([a] {
     try {
+      if (const auto busy = runner::describe_run_in_progress(a->cube)) {
+        std::printf("%s", busy->c_str());
+        return;
+      }
       std::printf("%s", cube::describe(cube::inspect_cube(a->cube)).c_str());
     } catch (const std::runtime_error& e) {
       throw Exit(2, e.what());

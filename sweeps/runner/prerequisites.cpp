@@ -1,5 +1,6 @@
 #include "sweeps/runner/prerequisites.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
 
@@ -18,7 +19,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 std::shared_ptr<const CaseResult> attempt(const CaseConfig& cfg, const CaseOptions& opt, int retry,
                                           std::string& error) {
   std::shared_ptr<const CaseResult> result;
-  for (int k = 0; k <= retry; ++k) {
+  // At least one attempt whatever `retry` says: a case is never recorded without being computed.
+  for (int k = 0; k <= std::max(retry, 0); ++k) {
     try {
       auto r = std::make_shared<const CaseResult>(run_case(cfg, opt));
       error = r->converged ? std::string{} : r->reason;

@@ -50,17 +50,13 @@ const char* start_name(int start) {
 
 }  // namespace
 
-Progress::Progress(std::size_t total, std::size_t already_done, const std::string& events_path)
-    : total_(total), done_(already_done), at_start_(already_done), tty_(::isatty(STDERR_FILENO) != 0) {
+Progress::Progress(std::size_t total, std::size_t already_done, std::FILE* events)
+    : total_(total),
+      done_(already_done),
+      at_start_(already_done),
+      tty_(::isatty(STDERR_FILENO) != 0),
+      events_(events) {
   start_ = last_draw_ = std::chrono::steady_clock::now();
-  if (!events_path.empty()) {
-    events_ = std::fopen(events_path.c_str(), "a");
-    if (!events_) throw std::runtime_error("cannot open events file '" + events_path + "'");
-  }
-}
-
-Progress::~Progress() {
-  if (events_) std::fclose(events_);
 }
 
 void Progress::event(const std::string& line) {
@@ -128,11 +124,16 @@ void Progress::draw(bool force) {
   std::fflush(stderr);
 }
 
-void Progress::summary(bool interrupted) const {
+std::size_t Progress::committed() const {
+  const std::lock_guard lock(mutex_);
+  return done_;
+}
+
+void Progress::summary(const char* outcome) const {
   const std::lock_guard lock(mutex_);
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   std::fprintf(stderr, "rotorsweep: %s: %zu of %zu cases committed (%zu ok, %zu failed this run) in %.1f s\n",
-               interrupted ? "interrupted" : "finished", done_, total_, ok_, failed_, elapsed);
+               outcome, done_, total_, ok_, failed_, elapsed);
   std::fprintf(
       stderr,
       "rotorsweep: shared prerequisites: %zu computed this run (%zu failed or impossible); cases "

@@ -13,8 +13,8 @@ namespace rs::runner {
 
 class Progress {
  public:
-  Progress(std::size_t total, std::size_t already_done, const std::string& events_path);
-  ~Progress();
+  // events: the JSON-lines events file (owned by the caller), or null.
+  Progress(std::size_t total, std::size_t already_done, std::FILE* events);
   void started(std::size_t case_id);
   // A prerequisite trimmed for `cases` cases of this run; error empty when they can start from it.
   void prerequisite(const std::string& key, std::size_t cases, const std::string& error, int revolutions,
@@ -22,7 +22,9 @@ class Progress {
   // start: the case_start flag (kStartNone when the case never ran); note: why not from its prerequisite.
   void finished(std::size_t case_id, bool ok, int start, double wall_s, const std::string& error,
                 const std::string& note);
-  void summary(bool interrupted) const;
+  void summary(const char* outcome) const;
+  std::size_t committed()
+      const;  // cases committed, this run and before  // "finished", "interrupted", "stopped"
 
  private:
   void event(const std::string& line);

@@ -8,7 +8,6 @@
 
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -26,38 +25,13 @@
 #include "sweeps/runner/open_loop_schema.hpp"
 #include "sweeps/runner/prerequisites.hpp"
 #include "sweeps/runner/progress.hpp"
+#include "sweeps/runner/run_outputs.hpp"
 #include "sweeps/runner/sensitivity_runs.hpp"
 #include "sweeps/runner/sensitivity_schema.hpp"
+#include "sweeps/runner/stop_signals.hpp"
 
 namespace rs::runner {
 namespace {
-
-// Set by the signal handler, read by the intake and the solvers (other threads, hence a lock-free
-// atomic rather than volatile sig_atomic_t): the only process-wide state, as a signal demands.
-std::atomic<bool> g_stop{false};
-static_assert(std::atomic<bool>::is_always_lock_free);
-extern "C" void on_stop_signal(int) {
-  g_stop = true;
-}
-
-struct SignalGuard {
-  struct sigaction old_term {
-  }, old_int{}, old_usr1{};
-  SignalGuard() {
-    g_stop = false;
-    struct sigaction sa {};
-    sa.sa_handler = on_stop_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGTERM, &sa, &old_term);
-    sigaction(SIGINT, &sa, &old_int);
-    sigaction(SIGUSR1, &sa, &old_usr1);
-  }
-  ~SignalGuard() {
-    sigaction(SIGTERM, &old_term, nullptr);
-    sigaction(SIGINT, &old_int, nullptr);
-    sigaction(SIGUSR1, &old_usr1, nullptr);
-  }
-};
 
 std::string utc_now() {
   const std::time_t t = std::time(nullptr);
@@ -90,18 +64,31 @@ cube::Schema study_schema(const sweep::Plan& plan) {
 
 int run(const sweep::Plan& plan, const RunOptions& opt) {
   namespace flow = oneapi::tbb::flow;
-  const std::string journal_path = opt.cube + ".journal";
-  const bool continuing = opt.resume || opt.rerun_failed;
-  const bool exists = std::filesystem::exists(opt.cube);
-  if (!continuing && (exists || std::filesystem::exists(journal_path)))
-    throw std::invalid_argument("'" + opt.cube +
-                                "' already exists: use --resume to continue it, or remove it");
+  if (opt.retry < 0 || opt.retry > kMaxRetry)
+    throw std::invalid_argument("--retry " + std::to_string(opt.retry) +
+                                ": must be >= 0 and <= " + std::to_string(kMaxRetry));
+  if (opt.threads < 0 || opt.threads > kMaxThreads)
+    throw std::invalid_argument("--threads " + std::to_string(opt.threads) +
+                                ": must be >= 1 and <= " + std::to_string(kMaxThreads));
+  // Before anything is created: a stop signal while the outputs are made lets them be made whole,
+  // then the run ends with nothing computed (exit 10, resumable). The command installs them earlier
+  // still, before it reads the spec (stop_signals.hpp).
+  StopSignals signals;
+  auto stop_requested = [] { return StopSignals::requested(); };
 
   const bool open_loop = plan.spec.study == sweep::Study::open_loop;
   const bool sensitivity = plan.spec.study == sweep::Study::sensitivity;
   const bool closed_loop = plan.spec.study == sweep::Study::closed_loop;
   const std::size_t runs_per_case = sensitivity ? sweep::sensitivity_runs(plan.base) : 1;
-  cube::Provenance prov;
+  OutputRequest request;
+  request.cube = opt.cube;
+  request.events = opt.events;
+  request.cmdline = opt.cmdline;
+  request.continuing = opt.resume || opt.rerun_failed;
+  request.rerun_failed = opt.rerun_failed;
+  request.plan_size = plan.size();
+  request.schema = study_schema(plan);
+  cube::Provenance& prov = request.provenance;
   prov.config_toml = plan.spec.text;
   prov.cmdline = opt.cmdline;
   prov.host = hostname();
@@ -110,26 +97,22 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
   prov.git_revision = kGitRevision;
   prov.libraries = std::string("oneTBB ") + TBB_runtime_version();
   prov.plan_fingerprint = plan.fingerprint;
-
-  Journal journal = continuing ? Journal::resume(journal_path, plan.fingerprint)
-                               : Journal::create(journal_path, plan.fingerprint);
-  cube::CubeWriter writer = exists && continuing
-                                ? cube::CubeWriter::open(opt.cube)
-                                : cube::CubeWriter::create(opt.cube, study_schema(plan), prov);
-  if (writer.plan_fingerprint() != plan.fingerprint)
-    throw std::invalid_argument("cannot resume: '" + opt.cube + "' was written for another plan");
   // The spec text is in /provenance/config_toml; the base configuration every point started from,
   // fully resolved (every key), goes beside it.
-  if (!(exists && continuing)) writer.set_attribute("resolved_base_toml", to_toml(plan.base));
+  prov.attributes = {{"resolved_base_toml", to_toml(plan.base)}};
+
+  RunOutputs outputs = open_outputs(request);
+  for (const auto& note : outputs.notes) std::fprintf(stderr, "rotorsweep: %s\n", note.c_str());
+  cube::CubeWriter& writer = outputs.writer;
+  Journal& journal = outputs.journal;
 
   // What to compute: everything not committed; with --rerun-failed, also the committed failures.
   std::vector<std::size_t> to_run;
   to_run.reserve(plan.size());
   std::size_t already = 0;
   for (std::size_t id = 0; id < plan.size(); ++id) {
-    const auto it = journal.committed().find(id);
-    const bool committed = it != journal.committed().end();
-    if (!committed || (opt.rerun_failed && it->second != kStatusOk))
+    const auto it = outputs.committed.find(id);
+    if (it == outputs.committed.end())  // --rerun-failed: its failures are no longer committed
       to_run.push_back(id);
     else
       ++already;
@@ -138,8 +121,12 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
   int threads = opt.threads > 0 ? opt.threads : plan.spec.threads;
   if (threads <= 0) threads = oneapi::tbb::info::default_concurrency();
   oneapi::tbb::global_control gc(oneapi::tbb::global_control::max_allowed_parallelism, threads);
-  SignalGuard signals;
-  Progress progress(plan.size(), already, opt.events);
+  Progress progress(plan.size(), already, outputs.events.get());
+  // An output that cannot be written (a full disk): the intake and the solvers stop as after a
+  // signal, the writer takes no more, and the run ends with what was committed (exit 2).
+  std::atomic<bool> io_stop{false};
+  std::optional<cube::CubeIoError> io_error;
+  auto stopping = [&] { return stop_requested() || io_stop; };
 
   // Cases of one prerequisite run together, after it; case ids stay the plan's (the writer writes by
   // id), only the order of execution changes.
@@ -155,7 +142,7 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
   flow::graph g;
   std::size_t next = 0;
   flow::input_node<Shared> intake(g, [&](oneapi::tbb::flow_control& fc) -> Shared {
-    if (g_stop || next >= groups.size()) {
+    if (stopping() || next >= groups.size()) {
       fc.stop();
       return {};
     }
@@ -173,7 +160,7 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
   const auto bound = static_cast<std::size_t>(2 * threads);
   flow::limiter_node<Shared> ahead(g, bound);
   flow::function_node<Shared, Shared> trimming(g, flow::unlimited, [&](const Shared& p) {
-    if (g_stop || !p->shared) return p;  // stopping: its cases will be skipped
+    if (stopping() || !p->shared) return p;  // stopping: its cases will be skipped
     compute_prerequisite(plan, *p, opt.retry, &tables);
     if (closed_loop) identify_sensitivity(*p, &tables);
     progress.prerequisite(p->key, p->cases(), p->error, p->result ? p->result->revolutions : 0, p->wall_s);
@@ -193,7 +180,7 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
         // trimmed prerequisite costs nothing more.
         const bool free =
             w.prerequisite->result && sweep::is_own_prerequisite(plan, sweep::point(plan, w.id));
-        if (g_stop && !free) return std::nullopt;
+        if ((stop_requested() && !free) || io_stop) return std::nullopt;
         if (w.run == 0) progress.started(w.id);
         if (sensitivity) {
           Outcome o;
@@ -214,6 +201,7 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
   // written; thousands of fast ones do not pay a flush and an fsync each.
   struct Done {
     std::size_t id;
+    std::vector<std::size_t> index;  // along the cube's case dims
     int status, start;
     double wall;
     std::string error, note;
@@ -221,14 +209,52 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
   std::vector<Done> uncommitted;
   std::size_t written = 0;
   auto last_commit = std::chrono::steady_clock::now();
+  const std::string snapshot_path = opt.cube + ".snapshot";
+  bool snapshots = opt.snapshot_s > 0;
+  auto last_snapshot = last_commit;
+  auto io_failed = [&](const cube::CubeIoError& e) {
+    if (!io_error) io_error = e;
+    io_stop = true;
+    uncommitted.clear();
+  };
   auto commit = [&] {
-    if (uncommitted.empty()) return;
+    if (uncommitted.empty() || io_stop) return;
     const auto w0 = std::chrono::steady_clock::now();
-    writer.flush();  // the values are on disk ...
     std::vector<std::pair<std::size_t, int>> lines;
     for (const auto& d : uncommitted) lines.push_back({d.id, d.status});
-    journal.commit(lines);  // ... before the cases count as done
+    // A case's values are synced before its case_status is written, and its status before its
+    // journal line: a status other than pending in the cube, as a line in the journal, proves the
+    // values are whole on disk, whatever moment a kill or a power loss came (a resume relies on it).
+    try {
+      writer.sync();
+      for (const auto& d : uncommitted) writer.write_status(d.index, static_cast<std::int8_t>(d.status));
+      writer.sync();
+    } catch (const cube::CubeIoError& e) {
+      io_failed(e);
+      return;
+    }
+    try {
+      journal.commit(lines);
+    } catch (const cube::CubeIoError& e) {
+      // The cube keeps to what the journal says: these cases are not committed.
+      try {
+        for (const auto& d : uncommitted) writer.write_status(d.index, cube::kStatusPending);
+      } catch (const cube::CubeIoError&) {
+      }
+      io_failed(e);
+      return;
+    }
     last_commit = std::chrono::steady_clock::now();
+    if (snapshots && std::chrono::duration<double>(last_commit - last_snapshot).count() >= opt.snapshot_s) {
+      try {
+        writer.snapshot(snapshot_path);
+      } catch (const cube::CubeIoError& e) {
+        // A copy for readers is not worth the run: say so once and take no more.
+        std::fprintf(stderr, "rotorsweep: no more snapshots: %s\n", e.what());
+        snapshots = false;
+      }
+      last_snapshot = last_commit = std::chrono::steady_clock::now();
+    }
     writer_s += std::chrono::duration<double>(last_commit - w0).count();
     for (const auto& d : uncommitted)
       progress.finished(d.id, d.status == kStatusOk, d.start, d.wall, d.error, d.note);
@@ -240,7 +266,7 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
   // Sensitivity points whose runs are still coming in, by case id (the writer's alone).
   std::map<std::size_t, SensitivityPoint> points;
   Sink sink(g, flow::serial, [&](const std::optional<Outcome>& o, Sink::output_ports_type& out) {
-    if (o) {
+    if (o && !io_stop) {
       const auto w0 = std::chrono::steady_clock::now();
       Prerequisite& p = *o->prerequisite;
       std::optional<CaseRecord> rec;
@@ -267,12 +293,22 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
         if (closed_loop) add_closed_loop_record(*rec, o->status, o->closed_loop.get());
       }
       if (rec) {
-        writer.write_case(o->point.index, rec->numeric, rec->strings);
-        uncommitted.push_back({o->point.case_id, status, o->start, wall, error, o->note});
-        ++written;
+        // case_status goes in at the commit, after the values are synced.
+        std::erase_if(rec->numeric, [](const auto& v) { return v.first == "case_status"; });
+        try {
+          writer.write_case(o->point.index, rec->numeric, rec->strings);
+          uncommitted.push_back({o->point.case_id, o->point.index, status, o->start, wall, error, o->note});
+          ++written;
+        } catch (const cube::CubeIoError& e) {
+          io_failed(e);
+        }
       }
       writer_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
       if (rec && (std::chrono::duration<double>(w0 - last_commit).count() >= 0.2 || wall >= 0.2)) commit();
+    }
+    // Every outcome frees its places, written or not (after an I/O error nothing more is written).
+    if (o) {
+      Prerequisite& p = *o->prerequisite;
       if (++p.written == p.cases() * p.runs_per_case) {
         p.result.reset();  // every case that needs it has been computed
         std::get<1>(out).try_put(flow::continue_msg());
@@ -293,11 +329,37 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
   g.wait_for_all();
   commit();
 
-  const bool interrupted = g_stop && written < to_run.size();
-  writer.set_attribute(interrupted ? "interrupted_utc" : "finished_utc", utc_now());
-  writer.flush();
-  progress.summary(interrupted);
+  const bool interrupted = stop_requested() && written < to_run.size();
+  ::unlink(snapshot_path.c_str());  // the cube itself is readable once this run lets it go
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
+  if (!io_error) {
+    try {
+      writer.set_attribute(interrupted ? "interrupted_utc" : "finished_utc", utc_now());
+      writer.close();  // flushed and synced: every case of the journal is in the file
+    } catch (const cube::CubeIoError& e) {
+      io_error = e;
+    }
+  }
+  if (io_error) {
+    // What the journal commits was synced before its lines were written; the salvage makes the file
+    // whole again around it, so a resume continues from there once there is room.
+    const bool whole = writer.salvage();
+    try {
+      writer.close();
+    } catch (const cube::CubeIoError&) {
+    }
+    progress.summary("stopped");
+    const std::string committed = std::to_string(progress.committed()) + " of " + std::to_string(plan.size());
+    throw cube::CubeIoError(
+        std::string(io_error->what()) + "\n" +
+            (whole ? committed + " cases are committed in '" + opt.cube +
+                         "'; make room and run the same command with --resume to compute the rest"
+                   : "the last writes of '" + opt.cube + "' could not be completed; " + committed +
+                         " cases are committed in its journal: make room and run the same command with "
+                         "--resume"),
+        io_error->no_space);
+  }
+  progress.summary(interrupted ? "interrupted" : "finished");
   std::fprintf(stderr, "rotorsweep: writer %.3f s of %.3f s wall (%.1f %%), %d threads\n", writer_s, wall,
                wall > 0 ? 100.0 * writer_s / wall : 0.0, threads);
   return interrupted ? kExitInterrupted : 0;

@@ -13,6 +13,11 @@
 namespace rs::runner {
 
 inline constexpr int kExitInterrupted = 10;  // resubmit the same command with --resume
+inline constexpr int kMaxThreads = 4096;     // --threads and [sweep] threads
+inline constexpr int kMaxRetry = 100;        // --retry
+// A sweep long enough to watch gets a readable copy of its cube every 5 minutes: copying a cube of
+// 10^5 cases (~40 MB) takes well under a second, so the writer loses < 1 % of its time to it.
+inline constexpr double kDefaultSnapshotSeconds = 300.0;
 
 struct RunOptions {
   std::string cube;           // output path (the spec's [sweep] output unless -o)
@@ -21,10 +26,16 @@ struct RunOptions {
   bool rerun_failed = false;  // with resume semantics: recompute only the cases recorded as failed
   int retry = 0;              // extra attempts for a case that fails
   std::string events;         // JSON-lines event file
-  std::string cmdline;        // for provenance
+  // A readable copy of the cube, CUBE.snapshot, at most this often while the run writes the cube
+  // (seconds; 0: none). Removed when the run ends: the cube itself is readable then.
+  double snapshot_s = kDefaultSnapshotSeconds;
+  std::string cmdline;  // for provenance
 };
 
 // Returns the process exit status: 0 finished (failed cases are in the cube), kExitInterrupted.
+// Throws std::invalid_argument for options or outputs it cannot take (run_outputs.hpp), and
+// cube::CubeIoError when an output could not be written (a full disk): the cases committed until
+// then are safe and --resume computes the rest.
 int run(const sweep::Plan& plan, const RunOptions& opt);
 
 }  // namespace rs::runner

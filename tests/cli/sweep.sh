@@ -78,10 +78,9 @@ PY
 grep -q '"event": "failed"' ev.jsonl || fail "no failed event in the events file"
 grep -q '"event": "finished"' ev.jsonl || fail "no finished event in the events file"
 
-# --rerun-failed recomputes only the failed cases (the two mu = 2 points): two more journal lines.
-before=$(wc -l <t1.h5.journal)
-"$BIN" run spec.toml -o t1.h5 --rerun-failed >/dev/null 2>&1 || fail "--rerun-failed exited $?"
-[ $(($(wc -l <t1.h5.journal) - before)) -eq 3 ] || fail "--rerun-failed did not recompute exactly the 2 failed cases"
+# --rerun-failed recomputes only the failed cases (the two mu = 2 points): two cases started.
+"$BIN" run spec.toml -o t1.h5 --rerun-failed --events rf.jsonl >/dev/null 2>&1 || fail "--rerun-failed exited $?"
+[ "$(grep -c '"event": "started"' rf.jsonl)" -eq 2 ] || fail "--rerun-failed did not recompute exactly the 2 failed cases"
 
 # A sampled design: a `case` dimension with the inputs as coordinates.
 cat >lhs.toml <<'TOML'

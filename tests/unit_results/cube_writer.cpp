@@ -35,7 +35,9 @@ Provenance prov() {
           "0.1.0",
           "deadbeef",
           "tbb",
-          "fp-1"};
+          "fp-1",
+          "run-1",
+          {}};
 }
 
 // Reads one element of a per-case f64 variable with HDF5 directly (independent of our reader).
@@ -239,3 +241,113 @@ TEST(Cube, SchemaValidationAndSerialization) {
 }
 
 }  // namespace
+
+namespace {
+// The raw bytes of every chunk of `var`, read with HDF5's direct chunk API (what a resume rewrites).
+std::vector<unsigned char> raw_chunks(const std::string& path, const std::string& var) {
+  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  hid_t d = H5Dopen2(f, var.c_str(), H5P_DEFAULT);
+  hsize_t offset[2] = {0, 0}, bytes = 0;
+  H5Dget_chunk_storage_size(d, offset, &bytes);
+  std::vector<unsigned char> raw(bytes);
+  std::uint32_t filters = 0;
+  H5Dread_chunk(d, H5P_DEFAULT, offset, &filters, raw.data());
+  H5Dclose(d);
+  H5Fclose(f);
+  return raw;
+}
+}  // namespace
+
+// A cube is built under PATH.creating and renamed into place: PATH is whole or absent; a failed
+// creation leaves nothing; the run id and extra provenance attributes are there from the start.
+TEST(Cube, CreationIsAllOrNothing) {
+  const auto path = temp_path("atomic");
+  Provenance p = prov();
+  p.attributes = {{"resolved_base_toml", "[rotor]\nblades = 4\n"}};
+  {
+    auto w = CubeWriter::create(path, grid_schema(), p);
+    EXPECT_TRUE(fs::exists(path));
+    EXPECT_FALSE(fs::exists(path + ".creating"));
+    EXPECT_TRUE(fs::exists(path + ".reserve"));  // the room for a last flush (space_reserve.hpp)
+    EXPECT_EQ(w.run_id(), "run-1");
+    w.close();
+    EXPECT_FALSE(fs::exists(path + ".reserve"));
+  }
+  const auto s = inspect_cube(path);
+  auto attr = [&](const std::string& k) {
+    for (const auto& [n, v] : s.attributes)
+      if (n == k) return v;
+    return std::string("(none)");
+  };
+  EXPECT_EQ(attr("run_id"), "run-1");
+  EXPECT_EQ(attr("resolved_base_toml"), "[rotor]\nblades = 4\n");
+  EXPECT_EQ(CubeWriter::open(path).run_id(), "run-1");
+
+  // An inconsistent schema: nothing at PATH, nothing beside it.
+  const auto bad_path = temp_path("atomic_bad");
+  Schema bad = grid_schema();
+  bad.variables.push_back(bad.variables.front());  // a duplicate variable
+  EXPECT_THROW(CubeWriter::create(bad_path, bad, prov()), std::runtime_error);
+  for (const char* suffix : {"", ".creating", ".reserve"})
+    EXPECT_FALSE(fs::exists(bad_path + suffix)) << suffix;
+  // A folder that does not exist: the same.
+  EXPECT_THROW(CubeWriter::create("/nonexistent/dir/c.h5", grid_schema(), prov()), std::runtime_error);
+}
+
+// write_status writes the status alone; case_status() reads every case back in row-major order.
+TEST(Cube, StatusIsWrittenAloneAndReadBack) {
+  const auto path = temp_path("status");
+  auto w = CubeWriter::create(path, grid_schema(), prov());
+  std::size_t i[2] = {1, 1};
+  auto values = ok_case(4, 2.0);
+  values.erase(values.begin() + 3);  // no case_status: the runner writes it at the commit
+  w.write_case(i, values, {});
+  auto st = w.case_status();
+  ASSERT_EQ(st.size(), 6u);
+  EXPECT_EQ(st[1 * 3 + 1], kStatusPending);
+  w.write_status(i, kStatusOk);
+  st = w.case_status();
+  for (std::size_t k = 0; k < st.size(); ++k) EXPECT_EQ(st[k], k == 4 ? kStatusOk : kStatusPending) << k;
+}
+
+// clear_strings_except empties the string of every case not kept, in the file's own encoding (all
+// zero bytes: length 0, no heap object), and leaves the kept ones readable.
+TEST(Cube, ClearStringsExceptKeepsOnlyTheKept) {
+  const auto path = temp_path("strings");
+  {
+    auto w = CubeWriter::create(path, grid_schema(), prov());
+    for (std::size_t a = 0; a < 2; ++a)
+      for (std::size_t b = 0; b < 3; ++b) {
+        std::size_t i[2] = {a, b};
+        w.write_case(i, {{"case_status", {kStatusFailed}}, {"case_id", {double(a * 3 + b)}}},
+                     {{"error_message", "why " + std::to_string(a * 3 + b)}});
+      }
+    w.clear_strings_except({true, false, true, false, false, true});
+    w.close();
+  }
+  const auto s = inspect_cube(path);
+  ASSERT_EQ(s.failures.size(), 6u);
+  for (std::size_t k = 0; k < 6; ++k) {
+    const bool kept = k == 0 || k == 2 || k == 5;
+    EXPECT_EQ(s.failures[k], std::to_string(k) + ": " + (kept ? "why " + std::to_string(k) : std::string()))
+        << k;
+  }
+  // The cleared elements are all-zero on disk: 16 bytes each (4 length + 8 address + 4 index).
+  const auto raw = raw_chunks(path, "error_message");
+  ASSERT_EQ(raw.size(), 6u * 16u);
+  for (std::size_t k : {1, 3, 4})
+    for (std::size_t b = 0; b < 16; ++b) EXPECT_EQ(raw[k * 16 + b], 0) << k;
+}
+
+// A snapshot is a whole cube that another reader opens while the writer keeps the original.
+TEST(Cube, SnapshotIsAReadableCopy) {
+  const auto path = temp_path("snap");
+  auto w = CubeWriter::create(path, grid_schema(), prov());
+  std::size_t i[2] = {0, 1};
+  w.write_case(i, ok_case(1, 3.0), {});
+  w.snapshot(path + ".snapshot");
+  const auto s = inspect_cube(path + ".snapshot");
+  EXPECT_EQ(s.ok, 1u);
+  EXPECT_EQ(read_f64(path + ".snapshot", "vibration_objective_nd")[1], 3.0);
+  EXPECT_FALSE(fs::exists(path + ".snapshot.part"));
+}
