@@ -859,6 +859,46 @@ void CubeWriter::build_cube(Impl& impl_ref, const std::string& file_name, const 
   impl->fsync_file();
 }
 
+namespace {
+// A cube altered by hand or by another program must not be read as if it still matched its schema:
+// every variable has the schema's shape and a type of its class, and case_status holds statuses only.
+void check_layout(hid_t file, const Schema& schema, const std::string& path) {
+  std::map<std::string, hsize_t> len;
+  for (const auto& d : schema.dimensions) len[d.name] = d.length();
+  for (const auto& v : schema.variables) {
+    Hid d(H5Dopen2(file, v.name.c_str(), H5P_DEFAULT), H5Dclose);
+    if (d < 0) fail(path, "variable " + v.name + " of its schema is missing");
+    Hid space(H5Dget_space(d), H5Sclose);
+    const int rank = H5Sget_simple_extent_ndims(space);
+    std::vector<hsize_t> shape(static_cast<std::size_t>(std::max(rank, 0)));
+    if (rank >= 0) H5Sget_simple_extent_dims(space, shape.data(), nullptr);
+    std::vector<hsize_t> want;
+    for (const auto& dn : v.dims) want.push_back(len[dn]);
+    if (shape != want) {
+      auto text = [](const std::vector<hsize_t>& x) {
+        std::string t = "(";
+        for (std::size_t i = 0; i < x.size(); ++i) t += (i ? ", " : "") + std::to_string(x[i]);
+        return t + ")";
+      };
+      fail(path, "variable " + v.name + " has shape " + text(shape) + ", its schema says " + text(want));
+    }
+    Hid t(H5Dget_type(d), H5Tclose);
+    const H5T_class_t cls = H5Tget_class(t);
+    const bool ok = v.type == Variable::Type::str   ? cls == H5T_STRING
+                    : v.type == Variable::Type::f64 ? cls == H5T_FLOAT
+                                                    : cls == H5T_INTEGER;
+    if (!ok) fail(path, "variable " + v.name + " is not of its schema's type " + type_name(v.type));
+  }
+}
+
+void check_statuses(const std::vector<std::int8_t>& status, const std::string& path) {
+  for (std::size_t i = 0; i < status.size(); ++i)
+    if (status[i] != kStatusOk && status[i] != kStatusFailed && status[i] != kStatusPending)
+      fail(path, "case_status holds " + std::to_string(status[i]) + " at position " + std::to_string(i) +
+                     ": not a status (0 ok, 1 failed, 2 pending)");
+}
+}  // namespace
+
 CubeWriter CubeWriter::open(const std::string& path) {
   quiet_hdf5();
   limit_hdf5_free_lists();
@@ -878,6 +918,7 @@ CubeWriter CubeWriter::open(const std::string& path) {
   }
   impl->fingerprint = read_string_attr(impl->file, "plan_fingerprint").value_or("");
   impl->run_id = read_string_attr(impl->file, "run_id").value_or("");
+  check_layout(impl->file, impl->schema, path);
   impl->index_schema();
   impl->make_dxpl();
   impl->open_datasets();
@@ -1039,6 +1080,7 @@ std::vector<std::int8_t> CubeWriter::case_status() const {
   std::vector<std::int8_t> out(n, kStatusPending);
   check(H5Dread(io.dataset, H5T_NATIVE_INT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), m.path,
         "read case_status");
+  check_statuses(out, m.path);
   return out;
 }
 
@@ -1173,6 +1215,7 @@ CubeSummary inspect_cube(const std::string& path) {
   } catch (const std::exception& e) {
     fail(path, std::string("cannot read the schema back: ") + e.what());
   }
+  check_layout(file, s.schema, path);
   hsize_t idx = 0;
   H5Aiterate2(file, H5_INDEX_CRT_ORDER, H5_ITER_INC, &idx, collect_attr, &s.attributes);
 
@@ -1187,6 +1230,7 @@ CubeSummary inspect_cube(const std::string& path) {
   };
   std::vector<std::int8_t> status(n, kStatusPending);
   if (has("case_status")) status = read_all<std::int8_t>(file, "case_status", H5T_NATIVE_INT8, n, path);
+  check_statuses(status, path);
   std::vector<std::int64_t> ids(n);
   for (std::size_t i = 0; i < n; ++i) ids[i] = static_cast<std::int64_t>(i);
   if (has("case_id")) ids = read_all<std::int64_t>(file, "case_id", H5T_NATIVE_INT64, n, path);

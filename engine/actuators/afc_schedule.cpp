@@ -26,6 +26,7 @@
 
 #include "engine/actuators/kriging.hpp"
 #include "engine/config/config_error.hpp"
+#include "engine/config/input_file.hpp"
 #include "engine/config/named_csv.hpp"
 
 namespace rs::actuators {
@@ -91,11 +92,7 @@ AfcSchedule AfcSchedule::load(const std::string& path) {
     s.impl_->reconstruction = true;
     return s;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw rs::ConfigError(path + ": cannot open the AFC table");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path);
+  return parse(rs::read_input_file(path, rs::kMaxTableFileBytes, "AFC table (actuator.afc_table)"), path);
 }
 
 AfcSchedule AfcSchedule::parse(const std::string& csv_text, const std::string& src) {

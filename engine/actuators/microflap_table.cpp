@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "engine/config/config_error.hpp"
+#include "engine/config/input_file.hpp"
 #include "engine/config/named_csv.hpp"
 
 namespace rs::actuators {
@@ -39,11 +40,8 @@ MicroflapTable MicroflapTable::load(const std::string& path) {
     t.builtin_ = true;
     return t;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw rs::ConfigError(path + ": cannot open the microflap table (actuator.microflap_table)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path);
+  return parse(
+      rs::read_input_file(path, rs::kMaxTableFileBytes, "microflap table (actuator.microflap_table)"), path);
 }
 
 MicroflapTable MicroflapTable::parse(const std::string& csv_text, const std::string& src) {

@@ -11,6 +11,7 @@
 
 #include "engine/aero/pchip.hpp"
 #include "engine/config/config_error.hpp"
+#include "engine/config/input_file.hpp"
 #include "engine/config/named_csv.hpp"
 
 namespace rs::aero {
@@ -64,8 +65,7 @@ std::string RfaTable::header(int n_lags) {
 }
 
 RfaTable RfaTable::load(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw rs::ConfigError(path + ": cannot open the RFA table");
+  std::istringstream in(rs::read_input_file(path, rs::kMaxTableFileBytes, "RFA table (aero.rfa_table)"));
   return parse(in, path);
 }
 

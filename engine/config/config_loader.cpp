@@ -10,6 +10,9 @@
 #include <sstream>
 #include <tuple>
 
+#include "engine/config/input_file.hpp"
+#include "engine/config/message_text.hpp"
+
 namespace rs {
 namespace {
 
@@ -17,36 +20,6 @@ constexpr std::string_view kPresetKey = "preset";
 constexpr std::string_view kPresetBo105 = "bo105";
 
 // ---- suggestions --------------------------------------------------------------------------------
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (auto& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
-// Optimal string alignment distance: Levenshtein plus adjacent transpositions, the commonest typo.
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  const std::size_t n = a.size(), m = b.size();
-  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
-  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
-  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
-  for (std::size_t i = 1; i <= n; ++i) {
-    for (std::size_t j = 1; j <= m; ++j) {
-      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-      }
-    }
-  }
-  return d[n][m];
-}
-
-// Up to a third of the word may be wrong (at most 3 edits, at least 1), so short words do not get
-// far-fetched suggestions.
-std::size_t tolerance(std::string_view word) {
-  return std::clamp<std::size_t>(word.size() / 3, 1, 3);
-}
 
 std::string_view field_part(std::string_view dotted) {
   const auto dot = dotted.rfind('.');
@@ -56,21 +29,15 @@ std::string_view field_part(std::string_view dotted) {
 // The registry key closest to a misspelled one: first by the whole dotted name, then, for a key put in
 // the wrong table (rotor.mu) or given without one (mu), by the field name alone.
 std::optional<std::string_view> closest_key(std::string_view name) {
-  const std::string word = lower(name);
-  std::optional<std::string_view> best;
-  std::size_t best_d = tolerance(word) + 1;
+  std::vector<std::string_view> names, fields;
   for (const auto& k : config_keys()) {
-    const std::size_t d = edit_distance(word, lower(k.name));
-    if (d < best_d) best_d = d, best = k.name;
+    names.push_back(k.name);
+    fields.push_back(k.key());
   }
-  if (best) return best;
-  const std::string field = lower(field_part(name));
-  best_d = tolerance(field) + 1;
-  for (const auto& k : config_keys()) {
-    const std::size_t d = edit_distance(field, lower(k.key()));
-    if (d < best_d) best_d = d, best = k.name;
-  }
-  return best;
+  if (const auto best = closest(name, names, true)) return best;
+  const auto f = closest(field_part(name), fields, true);
+  if (!f) return std::nullopt;
+  return names[static_cast<std::size_t>(std::find(fields.begin(), fields.end(), *f) - fields.begin())];
 }
 
 bool is_table(std::string_view name) {
@@ -78,7 +45,7 @@ bool is_table(std::string_view name) {
 }
 
 std::string unknown_key_message(std::string_view name) {
-  std::string msg = "unknown key '" + std::string(name) + "'";
+  std::string msg = "unknown key '" + excerpt(name) + "'";
   if (const auto s = closest_key(name)) return msg + " (did you mean '" + std::string(*s) + "'?)";
   const auto dot = name.find('.');
   if (dot != std::string_view::npos && is_table(name.substr(0, dot))) {
@@ -93,15 +60,11 @@ std::string unknown_key_message(std::string_view name) {
 }
 
 std::string unknown_table_message(std::string_view name) {
-  std::string msg = "unknown table [" + std::string(name) + "]";
-  const std::string word = lower(name);
-  std::optional<std::string_view> best;
-  std::size_t best_d = tolerance(word) + 1;
-  for (const auto& t : config_tables()) {
-    const std::size_t d = edit_distance(word, lower(t.name));
-    if (d < best_d) best_d = d, best = t.name;
-  }
-  if (best) return msg + " (did you mean [" + std::string(*best) + "]?)";
+  std::string msg = "unknown table [" + excerpt(name) + "]";
+  std::vector<std::string_view> tables;
+  for (const auto& t : config_tables()) tables.push_back(t.name);
+  if (const auto best = closest(name, tables, true))
+    return msg + " (did you mean [" + std::string(*best) + "]?)";
   msg += "; the tables are:";
   const char* sep = " ";
   for (const auto& t : config_tables()) msg += sep + std::string(t.name), sep = ", ";
@@ -119,7 +82,7 @@ std::string value_text(const toml::node& n) {
   if (const auto* i = n.as_integer()) return std::to_string(i->get());
   if (const auto* f = n.as_floating_point()) return format_double(f->get());
   if (const auto* b = n.as_boolean()) return b->get() ? "true" : "false";
-  if (const auto* s = n.as_string()) return format_toml_value(KeyValue{s->get()});
+  if (const auto* s = n.as_string()) return format_toml_value(KeyValue{excerpt(s->get())});
   return toml_noun(n);
 }
 
@@ -154,17 +117,12 @@ std::string range_error(std::string_view name, const std::string& text, const Ke
 }
 
 std::string choice_error(const KeyInfo& k, const std::string& got) {
-  std::string msg =
-      std::string(k.name) + " = " + format_toml_value(KeyValue{got}) + " is not allowed: must be one of";
+  std::string msg = std::string(k.name) + " = " + format_toml_value(KeyValue{excerpt(got)}) +
+                    " is not allowed: must be one of";
   const char* sep = " ";
   for (const auto c : k.choices) msg += sep + format_toml_value(KeyValue{std::string(c)}), sep = ", ";
-  std::optional<std::string_view> best;
-  std::size_t best_d = tolerance(got) + 1;
-  for (const auto c : k.choices) {
-    const std::size_t d = edit_distance(lower(got), lower(c));
-    if (d < best_d) best_d = d, best = c;
-  }
-  if (best) msg += " (did you mean \"" + std::string(*best) + "\"?)";
+  if (const auto best = closest(got, k.choices, true))
+    msg += " (did you mean \"" + std::string(*best) + "\"?)";
   return msg;
 }
 
@@ -201,6 +159,10 @@ Checked check_value(const KeyInfo& k, const toml::node& n) {
         return fail(type_error(k, n));
       }
       if (!k.range.contains(v)) return fail(range_error(k.name, value_text(n), k, v));
+      // A subnormal value (4.9e-324) passes "> 0" but means nothing and breaks the physics later.
+      if (std::fpclassify(v) == FP_SUBNORMAL)
+        return fail(std::string(k.name) + " = " + value_text(n) +
+                    " is too small to mean anything (a subnormal number, below 2.2e-308)");
       return {KeyValue{v}, {}};
     }
     case KeyType::boolean: {
@@ -254,12 +216,12 @@ CaseConfig preset_config(std::string_view name) {
 }
 
 toml::table parse_toml_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError("cannot read configuration file '" + path + "': " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
+  return parse_toml_text(read_input_file(path, kMaxConfigFileBytes, "configuration file"), path);
+}
+
+toml::table parse_toml_text(const std::string& text, const std::string& path) {
   try {
-    return toml::parse(text.str(), path);
+    return toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     const auto& b = e.source().begin;
     throw ConfigError(path + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) + ": " +

@@ -22,8 +22,11 @@ CaseConfig preset_config(std::string_view name);
 // validate(). The only entry point that runs the cross-field checks for you.
 CaseConfig load_case_config(const std::string& file, const std::vector<std::string>& sets);
 
-// Reads and parses a TOML file; malformed TOML gives "file:line:col: <what toml++ expected>".
+// Reads (input_file.hpp: a file, not a folder, at most 16 MiB) and parses a TOML file; malformed
+// TOML gives "file:line:col: <what toml++ expected>".
 toml::table parse_toml_file(const std::string& path);
+// Parses TOML text read from `path` (messages name it as parse_toml_file does).
+toml::table parse_toml_text(const std::string& text, const std::string& path);
 
 // Applies a parsed TOML document onto cfg: an optional top-level `preset = "bo105"` first (it replaces
 // cfg by the preset), then every [table] key. Per-key checks only (type, range, allowed values); all

@@ -184,7 +184,8 @@ constexpr std::array<TableInfo, 10> kTables{{
     {"tail_rotor", "Tail rotor (blade-element theory, uniform inflow) for propulsive trim"},
     {"actuator",
      "Trailing-edge flow control on a blade segment: pulsed jets (AFC ROM) or a microflap, and their signal"},
-    {"control", "Higher-harmonic control of the actuator (seed ch. 5) and its finite-difference sensitivity T"},
+    {"control",
+     "Higher-harmonic control of the actuator (seed ch. 5) and its finite-difference sensitivity T"},
     {"solver", "Time integration, periodicity and trim iteration"},
 }};
 
@@ -239,7 +240,7 @@ std::vector<KeyInfo> build_registry() {
       RS_KEY(real, aero, alpha_critical_deg, "deg", {ex(0), in(30)}, "S", "Static stall angle at M = 0: alpha_cr = this * (1 - M^2)"),
       // ---- [flight] ------------------------------------------------------------------------------------
       RS_KEY(real, flight, mu, "1", {in(0), ex(1)}, "S", "Advance ratio V / (Omega R); < 1, beyond it the whole retreating side is in reverse flow"),
-      RS_KEY(real, flight, CW, "1", {ex(0), ex(0.05)}, "S", "Weight coefficient C_W = W / (rho pi R^2 (Omega R)^2)"),
+      RS_KEY(real, flight, CW, "1", {in(1e-4), ex(0.05)}, "S", "Weight coefficient C_W = W / (rho pi R^2 (Omega R)^2); below 1e-4 (50 times below the Bo-105's) a rotor carries nothing to trim"),
       RS_KEY(choice, flight, trim, "S", "propulsive: free-flight trim of theta0, theta1c, theta1s, theta0t, alpha_R, phi_R (seed C.15-C.20); windtunnel: C_T and zero 1/rev flapping at flight.shaft_angle_deg"),
       RS_KEY(real, flight, shaft_angle_deg, "deg", {in(-30), in(30)}, "", "Shaft angle alpha_R of wind-tunnel trim, positive forward tilt; unused by propulsive trim"),
       RS_KEY(real, flight, density, "kg/m^3", {ex(0), in(2)}, "E", "Air density (ISA sea level); default is an estimate"),

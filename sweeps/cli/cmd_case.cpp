@@ -1,5 +1,7 @@
 // `rotorsweep case [FILE] [--set k=v]... [--json] [--loads-map FILE]`: one trimmed aeroelastic case.
 // Exit status: 0 trimmed and periodic, 2 bad input, 3 the case did not converge (trim or periodicity).
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +14,7 @@
 
 #include "engine/case/closed_loop.hpp"
 #include "engine/case/run_case.hpp"
+#include "engine/case/table_check.hpp"
 #include "engine/config/config_loader.hpp"
 #include "engine/control/control_layout.hpp"
 #include "rotorsweep/version.hpp"
@@ -272,6 +275,43 @@ void print_text(const CaseConfig& cfg, const CaseResult& r) {
               r.periodic_change, r.periodic_tolerance, r.ode_steps, r.wall_time_s);
 }
 
+// Where `key` got its value: the last --set that assigns it, else its line in FILE (for messages
+// about what it names, such as a table that does not load).
+std::string where_set(std::string_view key, const std::string& file, const std::vector<std::string>& sets) {
+  for (auto it = sets.rbegin(); it != sets.rend(); ++it) {
+    const auto eq = it->find('=');
+    std::string name = it->substr(0, eq);
+    name.erase(0, name.find_first_not_of(" \t"));
+    name.erase(name.find_last_not_of(" \t") + 1);
+    if (name == key) return "--set " + *it;
+  }
+  if (!file.empty()) {
+    const toml::table doc = parse_toml_file(file);
+    const auto dot = key.find('.');
+    if (const auto* t = doc[key.substr(0, dot)].as_table())
+      if (const toml::node* n = t->get(key.substr(dot + 1))) {
+        const auto& b = n->source().begin;
+        return file + ":" + std::to_string(b.line) + ":" + std::to_string(b.column);
+      }
+    return file;
+  }
+  return "the configuration";
+}
+
+// The loads map is written only after the case has run: its folder is checked first, so that a
+// missing folder fails before the computation, not after the result was printed.
+void check_output_file(const std::string& path, const std::string& what) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto dir = fs::path(path).parent_path();
+  const std::string folder = dir.empty() ? std::string(".") : dir.string();
+  if (!fs::is_directory(folder, ec))
+    throw Exit(2, what + " '" + path + "': the folder '" + folder + "' does not exist");
+  if (fs::is_directory(path, ec)) throw Exit(2, what + " '" + path + "' is a folder");
+  if (::access(folder.c_str(), W_OK) != 0)
+    throw Exit(2, what + " '" + path + "': cannot write in '" + folder + "'");
+}
+
 }  // namespace
 
 void register_case_command(CLI::App& app) {
@@ -284,8 +324,10 @@ void register_case_command(CLI::App& app) {
                   "write alpha_eff, M^2 C_n, M^2 C_m over azimuth x station (CSV)");
   sub->callback([args] {
     const CaseConfig cfg = load_case_config(args->file, args->sets);
+    check_table_files(cfg, [&](std::string_view key) { return where_set(key, args->file, args->sets); });
     CaseOptions opt;
     opt.loads_map = !args->loads_map.empty();
+    if (opt.loads_map) check_output_file(args->loads_map, "--loads-map");
     CaseResult r;
     std::optional<ClosedLoopResult> cl;
     try {
@@ -299,6 +341,8 @@ void register_case_command(CLI::App& app) {
     } catch (const std::invalid_argument& e) {
       throw Exit(2, e.what());
     }
+    // Everything that can fail is done before anything is printed.
+    if (opt.loads_map && r.converged) write_loads_map(args->loads_map, r.loads_map);
     if (args->json) {
       print_json(cfg, r, cl ? &*cl : nullptr);
     } else {
@@ -306,7 +350,6 @@ void register_case_command(CLI::App& app) {
       print_text(cfg, r);
     }
     if (!r.converged || (cl && !cl->ok)) throw Exit(3, "");
-    if (opt.loads_map) write_loads_map(args->loads_map, r.loads_map);
   });
 }
 

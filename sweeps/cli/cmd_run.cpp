@@ -6,6 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "engine/case/table_check.hpp"
 #include "results_schema/cube.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/runner/run_status.hpp"
@@ -28,9 +29,16 @@ output = "rotorsweep-default.h5"
 "flight.mu" = [0.20, 0.25, 0.30, 0.35]
 )";
 
+// The plan of a spec, with the tables its base configuration names loaded once: a missing or malformed
+// table is a bad spec (naming the [base] line), not a failure of every case.
 sweep::Plan load_plan(const std::string& spec_path) {
   try {
-    return sweep::make_plan(sweep::load_sweep_spec(spec_path));
+    sweep::Plan plan = sweep::make_plan(sweep::load_sweep_spec(spec_path));
+    rs::check_table_files(plan.base, [&](std::string_view key) {
+      const auto it = plan.spec.base_where.find(std::string(key));
+      return it != plan.spec.base_where.end() ? it->second : spec_path + ": [base]";
+    });
+    return plan;
   } catch (const std::invalid_argument& e) {
     throw Exit(2, e.what());
   }  // rs::ConfigError (file:line:col messages) reaches main, which exits with status 2

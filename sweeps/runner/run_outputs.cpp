@@ -125,7 +125,8 @@ RunOutputs open_outputs(const OutputRequest& req) {
     if (found.header && found.header->plan != req.provenance.plan_fingerprint)
       throw std::invalid_argument("cannot resume: '" + journal_path +
                                   "' belongs to another plan (fingerprint " + found.header->plan +
-                                  ", this spec gives " + req.provenance.plan_fingerprint + ")");
+                                  ", this spec gives " + req.provenance.plan_fingerprint +
+                                  "): " + req.plan_inputs + " changed since the run began");
     if (have_cube) {
       std::optional<cube::CubeWriter> opened;
       try {

@@ -29,6 +29,9 @@ struct OutputRequest {
   std::string cube, events, cmdline;
   bool continuing = false;    // --resume or --rerun-failed
   bool rerun_failed = false;  // --rerun-failed: committed failures count as not done
+  // What the plan fingerprint covers besides the spec, for the message when it changed: "the spec,
+  // the engine version or a file it names (actuator.afc_table 'rom.csv')".
+  std::string plan_inputs = "the spec";
   std::size_t plan_size = 0;
   cube::Schema schema;          // of a new cube
   cube::Provenance provenance;  // of a new cube (its run_id is made here)

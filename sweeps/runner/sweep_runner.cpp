@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "engine/config/config_loader.hpp"
+#include "engine/config/table_files.hpp"
 #include "rotorsweep/version.hpp"
 #include "sweeps/runner/baseline_schema.hpp"
 #include "sweeps/runner/closed_loop_schema.hpp"
@@ -86,6 +87,15 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
   request.cmdline = opt.cmdline;
   request.continuing = opt.resume || opt.rerun_failed;
   request.rerun_failed = opt.rerun_failed;
+  {
+    std::string files;
+    for (const auto& f : table_files(plan.base))
+      files += (files.empty() ? "" : ", ") + std::string(f.key) + " '" + f.path + "'";
+    if (!plan.spec.list_file.empty())
+      files += (files.empty() ? "" : ", ") + ("the list file '" + plan.spec.list_file + "'");
+    request.plan_inputs = files.empty() ? "the spec or the engine version"
+                                        : "the spec, the engine version or a file it names (" + files + ")";
+  }
   request.plan_size = plan.size();
   request.schema = study_schema(plan);
   cube::Provenance& prov = request.provenance;

@@ -9,6 +9,7 @@
 
 #include "engine/config/config_loader.hpp"
 #include "engine/config/config_registry.hpp"
+#include "engine/config/table_files.hpp"
 #include "rotorsweep/version.hpp"
 #include "sweeps/spec/prerequisites.hpp"
 #include "sweeps/spec/sensitivity_points.hpp"
@@ -60,6 +61,9 @@ std::string canonical_text(const Plan& plan) {
     out << "\n";
   }
   out << "base\n" << rs::to_toml(plan.base, rs::TomlStyle::compact);
+  // What a case reads besides its configuration: the tables' bytes, not only their names.
+  for (const auto& f : rs::table_files(plan.base))
+    out << "file " << f.key << " " << f.path << " fnv1a " << rs::file_digest(f.path) << "\n";
   return out.str();
 }
 

@@ -16,11 +16,16 @@
 
 #include "engine/config/config_loader.hpp"
 #include "engine/config/config_registry.hpp"
+#include "engine/config/input_file.hpp"
+#include "engine/config/message_text.hpp"
 
 namespace rs::sweep {
 namespace {
 
-constexpr double kMaxCases = 1e12;
+// A sweep holds at most 10^7 cases (a cube of ~4 GB allocated up front, a journal of ~0.3 GB; at
+// 0.5 s a case, 60 core-days) and an axis at most as many values: bigger studies are several sweeps.
+constexpr double kMaxCases = 1e7;
+constexpr double kMaxAxisValues = kMaxCases;
 
 struct Problem {
   std::uint32_t line, column;
@@ -61,28 +66,9 @@ class Problems {
   std::vector<Problem> list_;
 };
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-    }
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
-
-// " (did you mean 'x'?)" for the closest of the candidates within a third of the word, else "".
+// " (did you mean 'x'?)" for the closest of the candidates (engine/config/message_text.hpp), else "".
 std::string suggestion(std::string_view word, const std::vector<std::string_view>& candidates) {
-  const std::size_t tol = std::clamp<std::size_t>(word.size() / 3, 1, 3);
-  std::optional<std::string_view> best;
-  std::size_t best_d = tol + 1;
-  for (const auto c : candidates) {
-    const std::size_t d = edit_distance(word, c);
-    if (d < best_d) best_d = d, best = c;
-  }
+  const auto best = rs::closest(word, candidates);
   return best ? " (did you mean '" + std::string(*best) + "'?)" : "";
 }
 
@@ -177,7 +163,7 @@ void check_keys(const toml::table& t, std::string_view table, const std::vector<
                 Problems& problems) {
   for (auto&& [key, node] : t) {
     if (std::ranges::find(allowed, key.str()) != allowed.end()) continue;
-    problems.add(key.source(), "unknown key '" + std::string(key.str()) + "' in [" + std::string(table) +
+    problems.add(key.source(), "unknown key '" + rs::excerpt(key.str()) + "' in [" + std::string(table) +
                                    "]" + suggestion(key.str(), allowed) + "; the keys of [" +
                                    std::string(table) + "] are: " + join(allowed));
   }
@@ -293,12 +279,14 @@ class AxisReader {
       }
       return bounds(arr, values[0], values[1]);
     }
+    if (values.size() > kMaxAxisValues)
+      return fail(arr, std::to_string(values.size()) + " values, more than the 10^7 an axis may have");
     if (sampling_ == Sampling::grid) {
-      for (std::size_t i = 0; i < values.size(); ++i) {
-        for (std::size_t j = 0; j < i; ++j) {
-          if (values[i] == values[j]) return fail(arr, "value " + text_of(values[i]) + " appears twice");
-        }
-      }
+      // Sorted, a repeated value sits next to itself: O(n log n) for an axis of 10^6 values.
+      std::vector<double> sorted = values;
+      std::ranges::sort(sorted);
+      const auto twice = std::ranges::adjacent_find(sorted);
+      if (twice != sorted.end()) return fail(arr, "value " + text_of(*twice) + " appears twice");
     }
     if (!integral_ok(arr, values)) return std::nullopt;
     return values;
@@ -334,7 +322,7 @@ class AxisReader {
     }
     for (auto&& [key, node] : t) {
       if (std::ranges::find(allowed, key.str()) == allowed.end()) {
-        problems_.add(key.source(), name_ + ": unknown key '" + std::string(key.str()) + "' in the axis" +
+        problems_.add(key.source(), name_ + ": unknown key '" + rs::excerpt(key.str()) + "' in the axis" +
                                         suggestion(key.str(), allowed) + "; " +
                                         std::string(to_string(sampling_)) + " axes take: " + join(allowed));
         bad_ = true;
@@ -368,7 +356,8 @@ class AxisReader {
   }
 
   std::optional<std::vector<double>> linspace(const toml::node& where, double a, double b, std::int64_t n) {
-    if (static_cast<double>(n) > kMaxCases) return fail(where, "too many values");
+    if (static_cast<double>(n) > kMaxAxisValues)
+      return fail(where, std::to_string(n) + " values, more than the 10^7 an axis may have");
     std::vector<double> values(static_cast<std::size_t>(n));
     for (std::int64_t i = 0; i < n; ++i) {
       values[static_cast<std::size_t>(i)] =
@@ -399,7 +388,8 @@ class AxisReader {
                           text_of(*stop) + " needs a " + (span > 0 ? "positive" : "negative") + " step");
     }
     const double k = span / *step;
-    if (k + 1 > kMaxCases) return fail(at, "too many values");
+    if (k + 1 > kMaxAxisValues)
+      return fail(at, text_of(std::floor(k + 1)) + " values, more than the 10^7 an axis may have");
     // stop is included when it lands within 1e-9 |step| of a step.
     const auto steps = static_cast<std::int64_t>(std::floor(k + 1e-9));
     std::vector<double> values;
@@ -478,8 +468,8 @@ std::optional<std::vector<std::string>> read_choices(const std::string& name, co
     }
     const std::string v = str->get();
     if (std::ranges::find(info.choices, std::string_view(v)) == info.choices.end()) {
-      problems.add(e.source(), name + ": unknown choice '" + v + "'" + suggestion(v, info.choices) +
-                                   "; the choices are: " + join(info.choices));
+      problems.add(e.source(), name + ": unknown choice '" + rs::excerpt(v) + "'" +
+                                   suggestion(v, info.choices) + "; the choices are: " + join(info.choices));
       ok = false;
     } else if (std::ranges::find(labels, v) != labels.end()) {
       problems.add(e.source(), name + ": '" + v + "' appears twice");
@@ -494,9 +484,11 @@ std::optional<std::vector<std::string>> read_choices(const std::string& name, co
 
 // list sampling from a CSV file: a header of axis keys, then one row per case.
 void read_list_file(SweepSpec& spec, Study study, Problems& problems, const toml::node& where) {
-  std::ifstream in(spec.list_file);
-  if (!in) {
-    problems.add(where.source(), "sampling.file: cannot read '" + spec.list_file + "'");
+  std::istringstream in;
+  try {
+    in.str(rs::read_input_file(spec.list_file, rs::kMaxTableFileBytes, "list file"));
+  } catch (const ConfigError& e) {
+    problems.add(where.source(), std::string("sampling.file: ") + e.what());
     return;
   }
   const std::string& f = spec.list_file;
@@ -563,7 +555,7 @@ void read_list_file(SweepSpec& spec, Study study, Problems& problems, const toml
       if (!cells[j].empty() && *b == '+') ++b;
       const auto r = std::from_chars(b, e, v);
       if (cells[j].empty() || r.ec != std::errc() || r.ptr != e || !std::isfinite(v)) {
-        err(spec.axes[j].key + ": '" + cells[j] + "' is not a finite number");
+        err(spec.axes[j].key + ": '" + rs::excerpt(cells[j]) + "' is not a finite number");
         return;
       }
       if (spec.axes[j].integer && !whole(v)) {
@@ -615,13 +607,8 @@ std::string_view to_string(Sampling sampling) {
 SweepSpec load_sweep_spec(const std::string& path) {
   SweepSpec spec;
   spec.path = path;
-  {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    spec.text = text.str();
-  }
-  const toml::table doc = rs::parse_toml_file(path);  // file:line:col on a syntax error
+  spec.text = rs::read_input_file(path, rs::kMaxConfigFileBytes, "sweep spec");
+  const toml::table doc = rs::parse_toml_text(spec.text, path);  // file:line:col on a syntax error
   Problems problems(path);
 
   check_keys(doc, "top level", {"sweep", "base", "axes", "sampling"}, problems);
@@ -658,7 +645,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
       } else if (spec.study_name == "closed_loop") {
         spec.study = Study::closed_loop;
       } else {
-        problems.add(s->source(), "sweep.study: unknown study '" + spec.study_name + "'" +
+        problems.add(s->source(), "sweep.study: unknown study '" + rs::excerpt(spec.study_name) + "'" +
                                       suggestion(spec.study_name,
                                                  {"baseline", "open_loop", "sensitivity", "closed_loop"}) +
                                       "; the studies are: baseline, open_loop, sensitivity, closed_loop");
@@ -703,8 +690,11 @@ SweepSpec load_sweep_spec(const std::string& path) {
         const auto* t = node.as_table();
         if (!t) continue;  // preset
         for (auto&& [key, value] : *t) {
-          sets.emplace_back(key.source().begin.line, key.source().begin.column,
+          const auto& at = key.source().begin;
+          sets.emplace_back(at.line, at.column,
                             std::string(table.str()) + "." + std::string(key.str()) + "=" + set_text(value));
+          spec.base_where[std::string(table.str()) + "." + std::string(key.str())] =
+              path + ":" + std::to_string(at.line) + ":" + std::to_string(at.column);
         }
       }
       std::ranges::sort(sets);
@@ -724,7 +714,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
       if (it == std::end(kMethods)) {
         std::vector<std::string_view> names;
         for (const auto& k : kMethods) names.push_back(k.name);
-        problems.add(m->source(), "unknown sampling method '" + spec.method_name + "'" +
+        problems.add(m->source(), "unknown sampling method '" + rs::excerpt(spec.method_name) + "'" +
                                       suggestion(spec.method_name, names) +
                                       "; the methods are: grid, list, lhs, sobol, centered (Dakota's "
                                       "multidim_parameter_study, list_parameter_study, sampling with "
@@ -737,16 +727,16 @@ SweepSpec load_sweep_spec(const std::string& path) {
       if (spec.method_name != "sampling") {
         problems.add(st->source(),
                      "sampling.sample_type belongs to method = \"sampling\" (Dakota's); use method = \"" +
-                         st->get() + "\"");
+                         rs::excerpt(st->get()) + "\"");
       } else if (st->get() != "lhs") {
-        problems.add(st->source(),
-                     "sampling.sample_type = \"" + st->get() + "\" is not supported: only \"lhs\"");
+        problems.add(st->source(), "sampling.sample_type = \"" + rs::excerpt(st->get()) +
+                                       "\" is not supported: only \"lhs\"");
       }
     }
     if (const auto* n = typed<std::int64_t>(*sampling, "sampling", "samples", "an integer", problems)) {
-      if (n->get() < 1 || static_cast<double>(n->get()) > 4294967295.0) {
+      if (n->get() < 1 || static_cast<double>(n->get()) > kMaxCases) {
         problems.add(n->source(),
-                     "sampling.samples = " + std::to_string(n->get()) + " must be >= 1 and < 2^32");
+                     "sampling.samples = " + std::to_string(n->get()) + " must be >= 1 and <= 10^7");
       } else {
         spec.samples = static_cast<int>(std::min<std::int64_t>(n->get(), std::numeric_limits<int>::max()));
       }
@@ -881,7 +871,9 @@ SweepSpec load_sweep_spec(const std::string& path) {
   if (spec.sampling == Sampling::grid && problems.empty()) {
     double n = 1;
     for (const auto& a : spec.axes) n *= static_cast<double>(a.values.size());
-    if (n > kMaxCases) problems.add(axes->source(), "the grid has " + text_of(n) + " cases, more than 10^12");
+    if (n > kMaxCases)
+      problems.add(axes->source(),
+                   "the grid has " + text_of(n) + " cases, more than the 10^7 a sweep may have");
   }
   if (!problems.empty()) problems.raise();
   return spec;

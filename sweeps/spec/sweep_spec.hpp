@@ -5,6 +5,7 @@
 // axis values of one case and resolve() for its configuration, one case at a time.
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -45,7 +46,8 @@ struct SweepSpec {
   int threads = 0;      // 0: all hardware threads
   std::string preset = "bo105";
   std::vector<std::string> base_sets;  // [base] as "table.key=value" assignments (apply with rs::apply_set)
-  std::vector<Axis> axes;              // in declaration order
+  std::map<std::string, std::string> base_where;  // [base] key -> "file:line:col" where it is set
+  std::vector<Axis> axes;                         // in declaration order
   Sampling sampling = Sampling::grid;
   std::string method_name;  // as written ("grid", "multidim_parameter_study", ...)
   int samples = 0;          // lhs/sobol
@@ -67,8 +69,9 @@ struct Plan {
   std::vector<std::size_t> shape;      // grid: axis lengths; otherwise {n_cases}
   std::size_t size() const;            // number of cases
   // Stable hash (16 hex digits) of the resolved plan: engine version, study, sampling and its
-  // parameters, every axis with its values, and the resolved base configuration. Name, output path,
-  // threads, comments and layout of the file do not enter it. Resume refuses a cube of another plan.
+  // parameters, every axis with its values, the resolved base configuration and the contents of
+  // every table file it names (engine/config/table_files.hpp). Name, output path, threads, comments
+  // and layout of the file do not enter it. Resume refuses a cube of another plan.
   std::string fingerprint;
   std::string canonical;  // the text the fingerprint hashes (for provenance and debugging)
   // lhs: the n x d design in [0, 1), row-major (memory n d doubles); list keeps its design in the axes.

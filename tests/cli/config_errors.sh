@@ -77,7 +77,7 @@ expect_error unknown_table $'[rotr]\nradius = 5.0\n' -- "@FILE@:1:2: unknown tab
 expect_error mu_negative $'[flight]\nmu = -0.1\n' -- \
   "@FILE@:2:6: flight.mu = -0.1 is out of range: must be >= 0 and < 1"
 expect_error mu_set "" --set flight.mu=-0.1 -- "--set flight.mu=-0.1: flight.mu = -0.1 is out of range: must be >= 0"
-expect_error cw_zero $'[flight]\nCW = 0\n' -- "@FILE@:2:6: flight.CW = 0 is out of range: must be > 0 and < 0.05"
+expect_error cw_zero $'[flight]\nCW = 0\n' -- "@FILE@:2:6: flight.CW = 0 is out of range: must be >= 1e-04 and < 0.05"
 expect_error radius_negative "" --set rotor.radius=-1 -- \
   "--set rotor.radius=-1: rotor.radius = -1 is out of range: must be > 0 and <= 50 (m)"
 expect_error radius_file $'[rotor]\nradius = -4.91\n' -- "@FILE@:2:10: rotor.radius = -4.91 is out of range"

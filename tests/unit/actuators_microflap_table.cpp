@@ -89,7 +89,10 @@ TEST(MicroflapTable, FileErrorsNameThePath) {
     MicroflapTable::load(missing);
     FAIL() << "no error";
   } catch (const rs::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find(missing + ": cannot open"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cannot read microflap table (actuator.microflap_table) '" +
+                                         missing + "'"),
+              std::string::npos)
+        << e.what();
   }
 }
 

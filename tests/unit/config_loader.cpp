@@ -260,7 +260,7 @@ TEST(ConfigLoader, OutOfRangeAndNonFiniteValuesNameTheKey) {
   EXPECT_EQ(error_of([] { load_case_config("", {"flight.mu=1"}); }),
             "--set flight.mu=1: flight.mu = 1 is out of range: must be >= 0 and < 1");
   EXPECT_EQ(error_of([] { load_case_config("", {"flight.CW=0"}); }),
-            "--set flight.CW=0: flight.CW = 0 is out of range: must be > 0 and < 0.05");
+            "--set flight.CW=0: flight.CW = 0 is out of range: must be >= 1e-04 and < 0.05");
   EXPECT_NE(
       error_of([] { load_case_config("", {"flight.CW=-inf"}); }).find("flight.CW = -inf is out of range"),
       std::string::npos);
@@ -372,7 +372,8 @@ TEST(ConfigLoader, ToTomlRoundTripsEveryFieldBitwise) {
   }
   // Awkward doubles survive too.
   CaseConfig c;
-  c.solver.atol = 5e-324;  // the smallest subnormal
+  // The smallest normal double (a subnormal is refused as meaningless: config_loader.cpp).
+  c.solver.atol = std::numeric_limits<double>::min();
   c.solver.rtol = 0.1 + 0.2 - 0.3 + 1e-7;
   c.flight.mu = std::nextafter(0.3, 1.0);
   c.rotor.twist_deg = -0.0;

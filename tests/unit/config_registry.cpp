@@ -105,7 +105,7 @@ TEST(ConfigRegistry, RangesRejectNonFiniteAndRespectOpenEnds) {
   EXPECT_EQ((KeyRange{Bound{0, false}, std::nullopt}).describe(), "> 0");
   EXPECT_EQ(open.describe(), "any finite value");
   EXPECT_EQ(find_key("rotor.radius")->range.describe(), "> 0 and <= 50");
-  EXPECT_EQ(find_key("flight.CW")->range.describe(), "> 0 and < 0.05");
+  EXPECT_EQ(find_key("flight.CW")->range.describe(), ">= 1e-04 and < 0.05");
   EXPECT_EQ(find_key("rotor.blades")->range.describe(), ">= 2 and <= 8");
   EXPECT_EQ(find_key("aero.stations")->range.describe(), ">= 3 and <= 200");
 }

@@ -1,0 +1,31 @@
+#include "engine/case/table_check.hpp"
+
+#include "engine/actuators/afc_schedule.hpp"
+#include "engine/actuators/microflap_table.hpp"
+#include "engine/aero/rfa_table.hpp"
+#include "engine/config/config_error.hpp"
+#include "engine/config/input_file.hpp"
+#include "engine/config/table_files.hpp"
+
+namespace rs {
+
+void check_table_files(const CaseConfig& cfg, const std::function<std::string(std::string_view key)>& where) {
+  for (const auto& f : table_files(cfg)) {
+    try {
+      if (f.key == "aero.rfa_table") {
+        (void)aero::RfaTable::load(f.path);
+      } else if (f.key == "actuator.afc_table") {
+        (void)actuators::AfcSchedule::load(f.path);
+      } else if (f.key == "actuator.microflap_table") {
+        (void)actuators::MicroflapTable::load(f.path);
+      } else {
+        // A string key without a loader here: at least it must be a readable file.
+        (void)read_input_file(f.path, kMaxTableFileBytes, std::string(f.key));
+      }
+    } catch (const ConfigError& e) {
+      throw ConfigError(where(f.key) + ": " + std::string(f.key) + " = '" + f.path + "': " + e.what());
+    }
+  }
+}
+
+}  // namespace rs
