@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(ROTORSWEEP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ROTORSWEEP_TSAN "Build with ThreadSanitizer (clang; oneTBB's headers uninstrumented)" OFF)
 option(ROTORSWEEP_NATIVE "Compile for the host CPU (-march=native); off gives a portable AVX2 build" OFF)
 option(ROTORSWEEP_TESTS "Build the test suite" ON)
 
@@ -22,6 +23,16 @@ endif()
 if(ROTORSWEEP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(ROTORSWEEP_TSAN)
+  # Debian's libtbb is not instrumented: its headers are left out of the instrumentation and the sweep
+  # runner states the graph's ordering (sweeps/runner/tsan_annotations.hpp). The ignorelist is clang's.
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ROTORSWEEP_TSAN needs clang (for -fsanitize-ignorelist): configure with CC=clang CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=thread -fsanitize-ignorelist=${CMAKE_SOURCE_DIR}/tests/tsan_ignorelist.txt
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -9,6 +9,7 @@
 // before the first case; then the ratios of the largest size against 10^3 (target: flat, ~1.00x).
 // The grid+journal rows add the runner's journal (sweeps/runner/journal.hpp), committed as the runner
 // does after each flush, to tell the writer's memory from the journal's.
+// The grid-nosum rows are the grid rows without Fletcher32 checksums: the last line gives their cost.
 // Best of N runs (--repeat N, default 1) for the times, the highest peak for memory.
 // A timing program, not a test.
 #include <sys/wait.h>
@@ -81,7 +82,7 @@ std::size_t arrival(std::size_t k, std::size_t n) {
 // with_journal: also commit every group to the runner's journal (sweeps/runner/journal.hpp) after the
 // flush, as the runner does; groups are then 0.2 s of writing, as in the runner, since each commit
 // fsyncs (the times are then not comparable with the rows without it; the memory is).
-Result run_once(bool sampled, std::size_t cases, std::size_t group, bool with_journal,
+Result run_once(bool sampled, std::size_t cases, std::size_t group, bool with_journal, bool checksums,
                 const std::string& dir) {
   Result res;
   const std::string spec_path = dir + "/spec.toml";
@@ -97,7 +98,9 @@ Result run_once(bool sampled, std::size_t cases, std::size_t group, bool with_jo
   prov.engine_version = "bench";
   prov.git_revision = "bench";
   prov.plan_fingerprint = plan.fingerprint;
-  auto writer = rs::cube::CubeWriter::create(cube_path, rs::runner::baseline_schema(plan), prov);
+  rs::cube::Schema schema = rs::runner::baseline_schema(plan);
+  schema.checksums = checksums;
+  auto writer = rs::cube::CubeWriter::create(cube_path, schema, prov);
   fs::remove(cube_path + ".journal");
   std::optional<rs::runner::Journal> journal;
   if (with_journal)
@@ -155,7 +158,7 @@ Result run_once(bool sampled, std::size_t cases, std::size_t group, bool with_jo
 }
 
 // One run in a forked child: its VmHWM is not inflated by the sizes before it.
-Result run_child(bool sampled, std::size_t cases, std::size_t group, bool with_journal,
+Result run_child(bool sampled, std::size_t cases, std::size_t group, bool with_journal, bool checksums,
                  const std::string& dir) {
   int fds[2];
   if (::pipe(fds) != 0) return {};
@@ -165,7 +168,7 @@ Result run_child(bool sampled, std::size_t cases, std::size_t group, bool with_j
     ::close(fds[0]);
     Result r;
     try {
-      r = run_once(sampled, cases, group, with_journal, dir);
+      r = run_once(sampled, cases, group, with_journal, checksums, dir);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "bench_cube_writer: %s\n", e.what());
     }
@@ -220,16 +223,17 @@ int main(int argc, char** argv) {
   int status = 0;
   struct Mode {
     const char* name;
-    bool sampled, journal;
+    bool sampled, journal, checksums;
   };
-  for (const Mode mode :
-       {Mode{"grid", false, false}, Mode{"sampled", true, false}, Mode{"grid+journal", false, true}}) {
+  std::vector<std::pair<const char*, Result>> largest;  // each mode's largest size, for the ratios below
+  for (const Mode mode : {Mode{"grid", false, false, true}, Mode{"grid-nosum", false, false, false},
+                          Mode{"sampled", true, false, true}, Mode{"grid+journal", false, true, true}}) {
     const bool sampled = mode.sampled;
     std::vector<std::pair<std::size_t, Result>> rows;
     for (std::size_t cases = 1000; cases <= max_cases; cases *= 10) {
       Result best;
       for (int k = 0; k < repeat; ++k) {
-        const Result r = run_child(sampled, cases, group, mode.journal, dir.string());
+        const Result r = run_child(sampled, cases, group, mode.journal, mode.checksums, dir.string());
         if (!r.ok) {
           best.ok = false;
           break;
@@ -265,8 +269,21 @@ int main(int argc, char** argv) {
           "%.2fx (target: ~1.00x), %.1f us per case now (target: well under 1000 us)\n",
           mode.name, n1, n0, static_cast<double>(n1) / static_cast<double>(n0), b.hwm_kb / a.hwm_kb,
           b.write_us / a.write_us, b.write_us);
+      largest.push_back({mode.name, b});
     }
   }
+  // The checksums' cost, measured in this run: grid (Fletcher32 on every numeric chunk) against
+  // grid-nosum (none), at the largest size.
+  const Result *with = nullptr, *without = nullptr;
+  for (const auto& [name, r] : largest) {
+    if (std::strcmp(name, "grid") == 0) with = &r;
+    if (std::strcmp(name, "grid-nosum") == 0) without = &r;
+  }
+  if (with && without && without->total_s > 0)
+    std::printf(
+        "  Fletcher32 checksums: writer time %.2fx without (%.2f s against %.2f s), cube %.3fx the size\n",
+        with->total_s / without->total_s, with->total_s, without->total_s,
+        with->file_bytes / without->file_bytes);
   fs::remove_all(dir);
   return status;
 }

@@ -811,6 +811,7 @@ void CubeWriter::build_cube(Impl& impl_ref, const std::string& file_name, const 
       ft = ftype;
       H5Pset_fill_value(dcpl, ft, &empty);
     } else {
+      if (schema.checksums) check(H5Pset_fletcher32(dcpl), path, "checksum filter of " + v.name);
       ft = file_type(v.type);
       std::vector<unsigned char> fb = convert(v, {default_fill(v)});
       if (v.type == Variable::Type::i64) {

@@ -63,6 +63,11 @@ struct Schema {
   std::vector<std::string> case_dims;  // the sweep axes (grid) or {"case"}
   std::vector<Variable> variables;
   std::vector<std::pair<std::string, std::string>> attributes;
+  // Fletcher32 checksums on the chunks of numeric variables (a flipped bit on disk is a read error in
+  // every HDF5 and netCDF reader, not a silently wrong value; its cost: bench_cube_writer). Used by
+  // create() only: an open cube keeps what it was created with. String chunks stay unfiltered: a
+  // resume rewrites them with HDF5's direct chunk I/O (CubeWriter::clear_strings_except).
+  bool checksums = true;
 };
 
 struct Provenance {

@@ -19,10 +19,17 @@ foreach(file ${RS_UNIT_TESTS})
 endforeach()
 add_custom_target(unit_tests DEPENDS ${RS_UNIT_TEST_TARGETS})
 
-# Command-line tests run the real binary (exit codes, JSON, messages): tests/cli/<name>.sh BIN SRC
+# Command-line tests run the real binary (exit codes, JSON, messages): tests/cli/<name>.sh BIN SRC.
+# A script whose header says "# ctest label: sweep" also gets the label `sweep`: the sweep runner's
+# tests, which the sanitizer builds run too (scripts/test --sanitize).
 file(GLOB RS_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(t ${RS_CLI_TESTS})
   get_filename_component(name ${t} NAME_WE)
   add_test(NAME cli.${name} COMMAND bash ${t} $<TARGET_FILE:rotorsweep> ${CMAKE_SOURCE_DIR})
-  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+  file(STRINGS ${t} sweep_label REGEX "^# ctest label: sweep$")
+  if(sweep_label)
+    set_tests_properties(cli.${name} PROPERTIES LABELS "cli;sweep")
+  else()
+    set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+  endif()
 endforeach()

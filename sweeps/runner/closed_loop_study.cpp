@@ -10,6 +10,7 @@
 #include "engine/case/closed_loop.hpp"
 #include "engine/case/control_runs.hpp"
 #include "engine/case/run_case.hpp"
+#include "sweeps/runner/tsan_annotations.hpp"
 #include "sweeps/spec/sensitivity_points.hpp"
 
 namespace rs::runner {
@@ -34,6 +35,7 @@ void identify_sensitivity(Prerequisite& p, actuators::TableCache* tables) {
   std::vector<std::string> errors(points.size());
   z[0] = p.result->hub_harmonics_nd;
   oneapi::tbb::parallel_for(std::size_t{1}, points.size(), [&](std::size_t k) {
+    const TsanBody order(&z);  // tsan_annotations.hpp
     try {
       CaseOptions opt;
       opt.start = start_from(*p.result);
@@ -48,6 +50,7 @@ void identify_sensitivity(Prerequisite& p, actuators::TableCache* tables) {
       errors[k] = e.what();
     }
   });
+  tsan_acquire(&z);
   for (std::size_t k = 1; k < points.size(); ++k)
     if (!errors[k].empty()) {
       p.error = "identifying T: run " + std::to_string(k) + ": " + errors[k];

@@ -20,8 +20,10 @@ namespace rs::runner {
 
 struct RunOutcome;  // sensitivity_runs.hpp
 
-// One prerequisite and its cases still to run, shared by those cases while they are in flight.
-struct Prerequisite {
+// One prerequisite and its cases still to run, shared by those cases while they are in flight. The
+// sweep's graph passes it by plain pointer (trivially copied messages; tsan_annotations.hpp) and
+// shares it from there.
+struct Prerequisite : std::enable_shared_from_this<Prerequisite> {
   std::string key;      // sweep::prerequisite_key of its cases
   bool shared = false;  // sweep::PrerequisiteGroups::shared: else never computed
   const std::size_t *first = nullptr, *last = nullptr;  // its case ids, in sweep::PrerequisiteGroups

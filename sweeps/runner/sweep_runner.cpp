@@ -10,11 +10,13 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <deque>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <type_traits>
 
 #include "engine/config/config_loader.hpp"
 #include "engine/config/table_files.hpp"
@@ -30,6 +32,7 @@
 #include "sweeps/runner/sensitivity_runs.hpp"
 #include "sweeps/runner/sensitivity_schema.hpp"
 #include "sweeps/runner/stop_signals.hpp"
+#include "sweeps/runner/tsan_annotations.hpp"
 
 namespace rs::runner {
 namespace {
@@ -141,20 +144,26 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
   // Cases of one prerequisite run together, after it; case ids stay the plan's (the writer writes by
   // id), only the order of execution changes.
   const sweep::PrerequisiteGroups groups = sweep::group_by_prerequisite(plan, to_run);
-  using Shared = std::shared_ptr<Prerequisite>;
+  // Messages are plain pointers and indices (trivially copyable), so that TBB's copies of them are
+  // not instrumented accesses a ThreadSanitizer build would report (tsan_annotations.hpp). The
+  // prerequisites live in `held` until the run ends; an outcome is owned by the writer once it
+  // receives it.
+  std::deque<std::shared_ptr<Prerequisite>> held;  // appended by the (serial) intake only
   struct CaseWork {
     std::size_t id;
-    Shared prerequisite;
+    Prerequisite* prerequisite;
     std::size_t run = 0;  // sensitivity: which perturbed run of the point
   };
+  static_assert(std::is_trivially_copyable_v<CaseWork>);
 
   actuators::TableCache tables;  // loaded once, read by every case (a pure function of its file)
   flow::graph g;
   std::size_t next = 0;
-  flow::input_node<Shared> intake(g, [&](oneapi::tbb::flow_control& fc) -> Shared {
+  flow::input_node<Prerequisite*> intake(g, [&](oneapi::tbb::flow_control& fc) -> Prerequisite* {
+    const TsanBody order(&g);
     if (stopping() || next >= groups.size()) {
       fc.stop();
-      return {};
+      return nullptr;
     }
     auto p = std::make_shared<Prerequisite>();
     p->first = groups.cases.data() + groups.starts[next];
@@ -163,47 +172,53 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
     p->shared = groups.shared(next);
     p->runs_per_case = runs_per_case;
     ++next;
-    return p;
+    held.push_back(p);
+    return p.get();
   });
   // Prerequisites ahead of their cases are bounded too: each holds its result (trim, Jacobian,
   // state) until the writer has its last case.
   const auto bound = static_cast<std::size_t>(2 * threads);
-  flow::limiter_node<Shared> ahead(g, bound);
-  flow::function_node<Shared, Shared> trimming(g, flow::unlimited, [&](const Shared& p) {
+  flow::limiter_node<Prerequisite*> ahead(g, bound);
+  flow::function_node<Prerequisite*, Prerequisite*> trimming(g, flow::unlimited, [&](Prerequisite* p) {
+    const TsanBody order(&g);
     if (stopping() || !p->shared) return p;  // stopping: its cases will be skipped
     compute_prerequisite(plan, *p, opt.retry, &tables);
     if (closed_loop) identify_sensitivity(*p, &tables);
     progress.prerequisite(p->key, p->cases(), p->error, p->result ? p->result->revolutions : 0, p->wall_s);
     return p;
   });
-  using Expand = flow::multifunction_node<Shared, std::tuple<CaseWork>>;
-  Expand expand(g, flow::unlimited, [](const Shared& p, Expand::output_ports_type& out) {
+  using Expand = flow::multifunction_node<Prerequisite*, std::tuple<CaseWork>>;
+  Expand expand(g, flow::unlimited, [&g](Prerequisite* p, Expand::output_ports_type& out) {
+    const TsanBody order(&g);
     for (const std::size_t* c = p->first; c != p->last; ++c)
-      for (std::size_t r = 0; r < p->runs_per_case; ++r) std::get<0>(out).try_put(CaseWork{*c, p, r});
+      for (std::size_t r = 0; r < p->runs_per_case; ++r) {
+        tsan_release(&g);  // the receiving body may start before this one ends
+        std::get<0>(out).try_put(CaseWork{*c, p, r});
+      }
   });
   flow::queue_node<CaseWork> waiting(g);
   // Bounded in flight: memory stays flat whatever the number of cases.
   flow::limiter_node<CaseWork> limiter(g, bound);
-  flow::function_node<CaseWork, std::optional<Outcome>> solver(
-      g, flow::unlimited, [&](const CaseWork& w) -> std::optional<Outcome> {
-        // After a stop signal only what is already computed is committed: a case that is its own,
-        // trimmed prerequisite costs nothing more.
-        const bool free =
-            w.prerequisite->result && sweep::is_own_prerequisite(plan, sweep::point(plan, w.id));
-        if ((stop_requested() && !free) || io_stop) return std::nullopt;
-        if (w.run == 0) progress.started(w.id);
-        if (sensitivity) {
-          Outcome o;
-          o.point = sweep::point(plan, w.id);
-          o.prerequisite = w.prerequisite;
-          o.start = kStartFromPrerequisite;
-          o.run = std::make_shared<const RunOutcome>(
-              compute_sensitivity_run(w.id, *w.prerequisite, w.run, &tables));
-          return o;
-        }
-        if (closed_loop) return compute_closed_loop_case(plan, w.id, w.prerequisite);
-        return compute_case(plan, w.id, w.prerequisite, opt.retry, &tables);
-      });
+  // Returns a new outcome, or null for a case skipped after a stop.
+  flow::function_node<CaseWork, Outcome*> solver(g, flow::unlimited, [&](const CaseWork& w) -> Outcome* {
+    const TsanBody order(&g);
+    const std::shared_ptr<Prerequisite> p = w.prerequisite->shared_from_this();
+    // After a stop signal only what is already computed is committed: a case that is its own,
+    // trimmed prerequisite costs nothing more.
+    const bool free = p->result && sweep::is_own_prerequisite(plan, sweep::point(plan, w.id));
+    if ((stop_requested() && !free) || io_stop) return nullptr;
+    if (w.run == 0) progress.started(w.id);
+    if (sensitivity) {
+      auto o = std::make_unique<Outcome>();
+      o->point = sweep::point(plan, w.id);
+      o->prerequisite = p;
+      o->start = kStartFromPrerequisite;
+      o->run = std::make_shared<const RunOutcome>(compute_sensitivity_run(w.id, *p, w.run, &tables));
+      return o.release();
+    }
+    if (closed_loop) return std::make_unique<Outcome>(compute_closed_loop_case(plan, w.id, p)).release();
+    return std::make_unique<Outcome>(compute_case(plan, w.id, p, opt.retry, &tables)).release();
+  });
   double writer_s = 0.0;  // time in the serial writer (cube, flush, journal): its share of the wall time
   const auto run_start = std::chrono::steady_clock::now();
   // Commits are grouped: cases written since the last commit are flushed into the cube, then journaled
@@ -271,11 +286,12 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
     uncommitted.clear();
   };
   // Output 0 frees a place in flight; output 1 a place for a prerequisite, once its last case is in.
-  using Sink =
-      flow::multifunction_node<std::optional<Outcome>, std::tuple<flow::continue_msg, flow::continue_msg>>;
+  using Sink = flow::multifunction_node<Outcome*, std::tuple<flow::continue_msg, flow::continue_msg>>;
   // Sensitivity points whose runs are still coming in, by case id (the writer's alone).
   std::map<std::size_t, SensitivityPoint> points;
-  Sink sink(g, flow::serial, [&](const std::optional<Outcome>& o, Sink::output_ports_type& out) {
+  Sink sink(g, flow::serial, [&](Outcome* received, Sink::output_ports_type& out) {
+    const TsanBody order(&g);
+    const std::unique_ptr<Outcome> o(received);
     if (o && !io_stop) {
       const auto w0 = std::chrono::steady_clock::now();
       Prerequisite& p = *o->prerequisite;
@@ -321,9 +337,11 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
       Prerequisite& p = *o->prerequisite;
       if (++p.written == p.cases() * p.runs_per_case) {
         p.result.reset();  // every case that needs it has been computed
+        tsan_release(&g);
         std::get<1>(out).try_put(flow::continue_msg());
       }
     }
+    tsan_release(&g);
     std::get<0>(out).try_put(flow::continue_msg());
   });
   flow::make_edge(intake, ahead);
@@ -337,6 +355,7 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
   flow::make_edge(std::get<1>(sink.output_ports()), ahead.decrementer());
   intake.activate();
   g.wait_for_all();
+  tsan_acquire(&g);
   commit();
 
   const bool interrupted = stop_requested() && written < to_run.size();

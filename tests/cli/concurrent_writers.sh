@@ -8,6 +8,7 @@
 #   - the writer finishes untouched, and leaves no lock, snapshot or reserve behind;
 #   - a writer killed by SIGKILL leaves no lock that blocks a resume.
 # References: the holder's own pid and host; the cases its journal commits.
+# ctest label: sweep
 set -u
 BIN="$1"
 TMP=$(mktemp -d)
@@ -23,7 +24,7 @@ name = "watched"
 solver.periodic_tol = 1e-3
 solver.trim_tol = 1e-3
 [axes]
-"flight.mu" = [0.2, 0.25, 0.3, 0.35]
+"flight.mu" = [0.2, 0.3]
 "flight.CW" = [0.0045, 0.005]
 TOML
 committed() {  # cases the journal of cube $1 commits (its first line is the header)
@@ -53,7 +54,7 @@ grep -q "in use by pid $pid on host $(hostname)" second.err || fail "a second wr
 
 "$BIN" inspect w.h5 >busy.txt 2>&1 || fail "inspect of a cube being written exited $?: $(cat busy.txt)"
 grep -q "is being written by pid $pid" busy.txt || fail "inspect does not name the writer: $(cat busy.txt)"
-grep -q "progress (from its journal): [1-8] of 8 cases committed" busy.txt || fail "inspect progress: $(cat busy.txt)"
+grep -q "progress (from its journal): [1-4] of 4 cases committed" busy.txt || fail "inspect progress: $(cat busy.txt)"
 wait_for 60 test -f w.h5.snapshot || fail "no snapshot while the run goes on"
 $PY - <<'PY' || fail "the snapshot cannot be read"
 import xarray as xr
@@ -63,7 +64,7 @@ PY
 wait $pid || fail "the first run exited $? after a second writer was refused: $(cat w.err)"
 for f in w.h5.lock w.h5.snapshot w.h5.reserve; do [ -e $f ] && fail "$f left behind"; done
 "$BIN" inspect w.h5 >done.txt || fail "inspect after the run"
-grep -q "ok 8" done.txt || fail "the run did not complete: $(cat done.txt)"
+grep -q "ok 4" done.txt || fail "the run did not complete: $(cat done.txt)"
 
 # SIGKILL: the kernel drops the lock with the process; the lock file left behind does not block.
 "$BIN" run spec.toml -o k.h5 --threads 1 >/dev/null 2>&1 &

@@ -6,6 +6,7 @@
 #   - a disk that fills during the run: exit 2 "no space left on DIR" (no crash), the cube readable with
 #     exactly the committed cases (inspect), and once the disk is larger, --resume completes a cube
 #     equal to the same spec run on a roomy disk (the reference: run-to-run identity).
+# ctest label: sweep
 set -u
 BIN="$1"
 fail() { echo "FAIL: $*" >&2; exit 1; }

@@ -11,6 +11,7 @@
 #   - a journal cut mid-line is read up to the cut; a corrupt line is an error naming file:line;
 #   - --resume with nothing there starts a new run; the resolved base configuration is in every cube;
 #   - --retry and --threads out of range: exit 2 and nothing created.
+# ctest label: sweep
 set -u
 BIN="$1"
 TMP=$(mktemp -d)

@@ -5,6 +5,7 @@
 # and the rest are done; bad specs exit 2 with file:line and create no cube; resuming another spec is
 # refused; cases share the trim of their flight condition (see "Shared prerequisites" below).
 # References: the engine's own single-case output and the run-to-run identity.
+# ctest label: sweep
 set -u
 BIN="$1"
 TMP=$(mktemp -d)
@@ -12,7 +13,7 @@ trap 'rm -rf "$TMP"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 PY=/usr/bin/python3
 
-# Cheap case settings keep this test short; the engine is the same.
+# Cheap case settings (loose tolerances, 8 aerodynamic stations) keep this test short; the engine is the same.
 cat >"$TMP/spec.toml" <<'TOML'
 [sweep]
 name = "test-grid"
@@ -22,6 +23,7 @@ output = "grid.h5"
 [base]
 solver.periodic_tol = 1e-3
 solver.trim_tol = 1e-3
+aero.stations = 8
 
 [axes]
 "flight.mu" = [0.25, 0.3, 2.0]
@@ -34,7 +36,7 @@ grep -q "6" plan.txt || fail "plan does not show 6 cases: $(cat plan.txt)"
 
 "$BIN" run spec.toml --threads 2 -o t2.h5 --events ev.jsonl >run.out 2>run.err || fail "run exited $?: $(cat run.err)"
 "$BIN" run spec.toml --threads 1 -o t1.h5 >/dev/null 2>&1 || fail "run --threads 1 exited $?"
-"$BIN" case --json --set flight.mu=0.3 --set flight.CW=0.0055 --set solver.periodic_tol=1e-3 \
+"$BIN" case --json --set flight.mu=0.3 --set flight.CW=0.0055 --set solver.periodic_tol=1e-3 --set aero.stations=8 \
   --set solver.trim_tol=1e-3 >case.json || fail "case exited $?"
 ncdump -h t2.h5 >ncdump.txt 2>&1 || fail "ncdump -h failed: $(head -5 ncdump.txt)"
 grep -q "hub_loads_4p_nd" ncdump.txt || fail "ncdump does not list hub_loads_4p_nd"
@@ -90,6 +92,7 @@ study = "baseline"
 [base]
 solver.periodic_tol = 1e-3
 solver.trim_tol = 1e-3
+aero.stations = 8
 [axes]
 "flight.mu" = [0.2, 0.3]
 [sampling]
@@ -155,6 +158,7 @@ study = "baseline"
 [base]
 solver.periodic_tol = 1e-3
 solver.trim_tol = 1e-3
+aero.stations = 8
 [axes]
 "flight.mu" = [0.25, 0.3]
 "blade.torsion_frequency" = [3.17, 3.5]
@@ -166,9 +170,9 @@ grep -q "shared prerequisites: 2 of 2 distinct flight conditions" pplan.txt &&
 grep -q "shared prerequisites: 2 computed this run (0 failed or impossible); cases committed: 2 were one, 2 started from one, 0 from the default guess as theirs failed, 0 shared none" prun.err ||
   fail "prereq summary: $(cat prun.err)"
 "$BIN" run prereq.toml --threads 1 -o p1.h5 >/dev/null 2>&1 || fail "prereq run --threads 1 exited $?"
-"$BIN" case --json --set flight.mu=0.3 --set solver.periodic_tol=1e-3 --set solver.trim_tol=1e-3 >pown.json ||
+"$BIN" case --json --set flight.mu=0.3 --set solver.periodic_tol=1e-3 --set aero.stations=8 --set solver.trim_tol=1e-3 >pown.json ||
   fail "case exited $?"
-"$BIN" case --json --set flight.mu=0.3 --set blade.torsion_frequency=3.5 --set solver.periodic_tol=1e-3 \
+"$BIN" case --json --set flight.mu=0.3 --set blade.torsion_frequency=3.5 --set solver.periodic_tol=1e-3 --set aero.stations=8 \
   --set solver.trim_tol=1e-3 >palone.json || fail "case exited $?"
 $PY - <<'PY' || fail "shared prerequisites"
 import json
@@ -227,6 +231,7 @@ study = "baseline"
 [base]
 solver.periodic_tol = 1e-3
 solver.trim_tol = 1e-3
+aero.stations = 8
 solver.max_revolutions = 3
 [axes]
 "flight.mu" = [0.3]

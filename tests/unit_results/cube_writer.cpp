@@ -351,3 +351,41 @@ TEST(Cube, SnapshotIsAReadableCopy) {
   EXPECT_EQ(read_f64(path + ".snapshot", "vibration_objective_nd")[1], 3.0);
   EXPECT_FALSE(fs::exists(path + ".snapshot.part"));
 }
+
+// Fletcher32 on numeric chunks: a bit flipped on disk is a read error, not a silently wrong value.
+// The reference: the byte at the chunk's own file address (H5Dget_chunk_info), flipped here.
+TEST(Cube, FlippedBitIsDetected) {
+  const auto path = temp_path("bitflip");
+  {
+    auto w = CubeWriter::create(path, grid_schema(), prov());
+    std::size_t i[2] = {0, 0};
+    w.write_case(i, ok_case(0, 1.5), {});
+    w.close();
+  }
+  EXPECT_NO_THROW(inspect_cube(path));
+  haddr_t addr = 0;
+  hsize_t size = 0;
+  {
+    hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    hid_t d = H5Dopen2(f, "vibration_objective_nd", H5P_DEFAULT);
+    hsize_t offset[2] = {0, 0};
+    unsigned mask = 0;
+    ASSERT_GE(H5Dget_chunk_info_by_coord(d, offset, &mask, &addr, &size), 0);
+    hid_t dcpl = H5Dget_create_plist(d);
+    EXPECT_EQ(H5Pget_nfilters(dcpl), 1);  // the checksum
+    H5Pclose(dcpl);
+    H5Dclose(d);
+    H5Fclose(f);
+  }
+  ASSERT_GT(size, 4u);
+  {
+    std::FILE* fp = std::fopen(path.c_str(), "r+b");
+    ASSERT_NE(fp, nullptr);
+    std::fseek(fp, static_cast<long>(addr), SEEK_SET);
+    const int byte = std::fgetc(fp);
+    std::fseek(fp, static_cast<long>(addr), SEEK_SET);
+    std::fputc(byte ^ 0x10, fp);
+    std::fclose(fp);
+  }
+  EXPECT_THROW(inspect_cube(path), std::runtime_error);
+}
