@@ -67,27 +67,36 @@ class Hid {
   throw std::runtime_error("cube " + path + ": " + what);
 }
 
-// The errno an HDF5 file driver recorded in the calling thread's error stack ("..., errno = 28,
-// error message = 'No space left on device', ..."), or 0.
-herr_t find_errno(unsigned, const H5E_error2_t* e, void* out) {
+// What the calling thread's HDF5 error stack says of a failure: the errno a file driver recorded
+// ("..., errno = 28, error message = 'No space left on device', ...") and whether a checksum failed.
+struct StackFacts {
+  int error_number = 0;
+  bool checksum = false;
+};
+herr_t read_stack(unsigned, const H5E_error2_t* e, void* out) {
+  auto* facts = static_cast<StackFacts*>(out);
   if (e && e->desc) {
-    if (const char* p = std::strstr(e->desc, "errno = ")) *static_cast<int*>(out) = std::atoi(p + 8);
+    if (const char* p = std::strstr(e->desc, "errno = ")) facts->error_number = std::atoi(p + 8);
+    if (std::strstr(e->desc, "checksum") || std::strstr(e->desc, "Fletcher32")) facts->checksum = true;
   }
   return 0;
 }
-int hdf5_errno() {
-  int err = 0;
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, find_errno, &err);
-  return err;
+StackFacts hdf5_stack() {
+  StackFacts f;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, read_stack, &f);
+  return f;
 }
 
 // A failed HDF5 call: a CubeIoError when the file system is full (or another system error stopped
-// the driver), a plain error otherwise.
+// the driver), a plain error otherwise, which says so when a chunk's checksum did not match.
 [[noreturn]] void fail_call(const std::string& path, const std::string& what) {
-  const int err = hdf5_errno();
-  if (is_no_space(err))
+  const StackFacts f = hdf5_stack();
+  if (is_no_space(f.error_number))
     throw CubeIoError(no_space_message(path) + " (cube " + path + ": " + what + ")", true);
-  if (err != 0) throw CubeIoError("cube " + path + ": " + what + ": " + std::strerror(err), false);
+  if (f.error_number != 0)
+    throw CubeIoError("cube " + path + ": " + what + ": " + std::strerror(f.error_number), false);
+  if (f.checksum)
+    fail(path, what + ": a chunk's Fletcher32 checksum does not match: the file is damaged on disk");
   fail(path, what);
 }
 

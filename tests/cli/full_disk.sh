@@ -31,14 +31,11 @@ cleanup() {
 }
 trap cleanup EXIT
 PY=/usr/bin/python3
+SRC=$(cd "${2:-.}" && pwd)
+. "$SRC/tests/support/fast_sweep.sh"
 cd "$TMP"
 mkdir disk
-cat >fast.toml <<'TOML'
-[sweep]
-name = "fast"
-[axes]
-"flight.mu" = {start = 1.0, stop = 2.0, num = 20000}
-TOML
+write_fast_spec fast.toml
 "$BIN" run fast.toml -o ref.h5 >/dev/null 2>ref.err || fail "reference run exited $?: $(cat ref.err)"
 
 # Too small for the cube (8 MB allocated at creation) and its 4 MiB reserve.
@@ -75,13 +72,7 @@ PY
 # Room again: --resume completes it.
 mount -o remount,size=64m disk || fail "remount"
 "$BIN" run fast.toml -o disk/c.h5 --resume >/dev/null 2>resume.err || fail "resume after a full disk exited $?: $(tail -3 resume.err)"
-$PY - <<'PY' || fail "the resumed cube differs from the reference"
-import xarray as xr
-a, b = xr.open_dataset("ref.h5", engine="h5netcdf"), xr.open_dataset("disk/c.h5", engine="h5netcdf")
-for v in a.data_vars:
-    if v != "wall_time_s":
-        assert a[v].equals(b[v]), v
-PY
+same_cube ref.h5 disk/c.h5 || fail "the resumed cube differs from the reference"
 left=$(ls -A disk | grep -v '^c.h5$\|^c.h5.journal$')
 [ -z "$left" ] || fail "left behind: $left"
 exit 0

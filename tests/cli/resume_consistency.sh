@@ -18,26 +18,13 @@ TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 PY=/usr/bin/python3
+SRC=$(cd "${2:-.}" && pwd)
+. "$SRC/tests/support/fast_sweep.sh"
 cd "$TMP"
 
-cat >fast.toml <<'TOML'
-[sweep]
-name = "fast"
-[axes]
-"flight.mu" = {start = 1.0, stop = 2.0, num = 20000}
-TOML
+write_fast_spec fast.toml
 "$BIN" run fast.toml -o ref.h5 >/dev/null 2>ref.err || fail "reference run exited $?: $(cat ref.err)"
-
-same_as_ref() {  # $1: cube
-  $PY - "$1" <<'PY'
-import sys, xarray as xr
-a, b = xr.open_dataset("ref.h5", engine="h5netcdf"), xr.open_dataset(sys.argv[1], engine="h5netcdf")
-for v in a.data_vars:
-    if v != "wall_time_s":
-        assert a[v].equals(b[v]), v
-assert "resolved_base_toml" in b.attrs, "no resolved_base_toml"
-PY
-}
+same_as_ref() { same_cube ref.h5 "$1"; }
 leftovers() {  # $1: cube; prints what a finished run must not leave beside it
   ls -d "$1".creating "$1".reserve "$1".lock "$1".snapshot "$1".journal.rewrite 2>/dev/null
 }

@@ -387,5 +387,10 @@ TEST(Cube, FlippedBitIsDetected) {
     std::fputc(byte ^ 0x10, fp);
     std::fclose(fp);
   }
-  EXPECT_THROW(inspect_cube(path), std::runtime_error);
+  try {
+    inspect_cube(path);
+    ADD_FAILURE() << "a flipped bit was read without an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("checksum does not match"), std::string::npos) << e.what();
+  }
 }
