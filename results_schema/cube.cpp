@@ -591,8 +591,9 @@ struct CubeWriter::Impl {
   }
   // What the last flush after a full disk may have to write: every dirty chunk of every variable,
   // the metadata cache, new global-heap collections (strings), twice over; at least 4 MiB.
+  static constexpr std::size_t kMinReserveBytes = std::size_t{4} << 20;
   std::size_t reserve_bytes() const {
-    return std::max<std::size_t>(4u << 20, 2 * (cache_bytes + kMetadataCacheBytes + (1u << 20)));
+    return std::max(kMinReserveBytes, 2 * (cache_bytes + kMetadataCacheBytes + (std::size_t{1} << 20)));
   }
   void claim_reserve() { reserve = SpaceReserve::claim(path + ".reserve", reserve_bytes()); }
 
@@ -691,16 +692,26 @@ CubeWriter CubeWriter::create(const std::string& path, const Schema& schema, con
   impl->index_schema();
   // Built under a temporary name (a leftover of a creation killed half-way is overwritten) and
   // renamed into place complete: a kill at any moment leaves PATH absent or whole.
+  // The reserve comes first: a creation that runs out of space gives it back before closing, so that
+  // HDF5 can write what it holds and let the file go (without the room, the close fails and the
+  // library's exit-time cleanup crashed on the half-made file).
   const std::string building = path + ".creating";
+  impl->reserve = SpaceReserve::claim(path + ".reserve", Impl::kMinReserveBytes);
   try {
     build_cube(*impl, building, schema, prov);
-    impl->claim_reserve();
+    if (impl->reserve_bytes() > Impl::kMinReserveBytes) {
+      impl->reserve.release();
+      impl->claim_reserve();
+    }
     durable_rename(building, path);
   } catch (...) {
+    impl->reserve.release();
+    quiet_hdf5();
     impl->io.clear();
+    impl->dxpl.reset();
+    impl->vl_string.reset();
     impl->file.reset();
     ::unlink(building.c_str());
-    impl->reserve.release();
     throw;
   }
   return CubeWriter(std::move(impl));

@@ -1,4 +1,5 @@
 // `rotorsweep run|validate|plan|inspect`: sweeps of cases into result cubes (README "Sweeps").
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -7,8 +8,10 @@
 #include <stdexcept>
 
 #include "engine/case/table_check.hpp"
+#include "engine/config/table_files.hpp"
 #include "results_schema/cube.hpp"
 #include "sweeps/cli/commands.hpp"
+#include "sweeps/runner/run_outputs.hpp"
 #include "sweeps/runner/run_status.hpp"
 #include "sweeps/runner/stop_signals.hpp"
 #include "sweeps/runner/sweep_runner.hpp"
@@ -50,6 +53,21 @@ std::string default_spec_path() {
   return p.string();
 }
 
+// An output must not overwrite what the run reads: the spec, its list file, its tables.
+void check_not_an_input(const std::string& output, const std::string& what, const sweep::Plan& plan,
+                        const std::string& spec) {
+  if (output.empty()) return;
+  namespace fs = std::filesystem;
+  std::vector<std::pair<std::string, std::string>> inputs;
+  if (!spec.empty()) inputs.push_back({"the spec", spec});
+  if (!plan.spec.list_file.empty()) inputs.push_back({"the list file", plan.spec.list_file});
+  for (const auto& t : rs::table_files(plan.base)) inputs.push_back({std::string(t.key), t.path});
+  std::error_code ec;
+  for (const auto& [name, path] : inputs)
+    if (fs::exists(output, ec) && fs::equivalent(output, path, ec))
+      throw Exit(2, what + " '" + output + "' is " + name + " of this run: choose another file");
+}
+
 struct RunArgs {
   std::string spec, cube, events;
   int threads = 0, retry = 0;
@@ -82,8 +100,15 @@ void register_run_commands(CLI::App& app, int argc, char** argv) {
     const bool builtin = a->spec.empty();
     // The default job can be run again: it continues (or just reports) its own cube.
     const sweep::Plan plan = load_plan(builtin ? default_spec_path() : a->spec);
+    if (!std::isfinite(a->snapshot_s) || (a->snapshot_s != 0.0 && a->snapshot_s < 0.1)) {
+      char v[32];
+      std::snprintf(v, sizeof v, "%g", a->snapshot_s);
+      throw Exit(2, "--snapshot-every " + std::string(v) + ": 0 (none) or at least 0.1 s");
+    }
     runner::RunOptions o;
-    o.cube = a->cube.empty() ? plan.spec.output : a->cube;
+    o.cube = runner::resolve_output_path(a->cube.empty() ? plan.spec.output : a->cube);
+    check_not_an_input(a->events, "--events", plan, builtin ? std::string() : a->spec);
+    check_not_an_input(o.cube, "the cube", plan, builtin ? std::string() : a->spec);
     o.threads = a->threads;
     o.resume = a->resume || (builtin && std::filesystem::exists(o.cube + ".journal"));
     o.rerun_failed = a->rerun_failed;

@@ -72,6 +72,27 @@ std::optional<T> whole_number(const std::optional<std::string>& s) {
   return v;
 }
 
+flock whole_file(short type) {
+  flock fl{};
+  fl.l_type = type;
+  fl.l_whence = SEEK_SET;
+  fl.l_start = 0;
+  fl.l_len = 0;
+  return fl;
+}
+
+// Locks the journal for this process (see locked_by_another). Where the file system has no record
+// locks, CUBE.lock alone guards it.
+void lock_journal(int fd, const std::string& path) {
+  flock fl = whole_file(F_WRLCK);
+  if (::fcntl(fd, F_SETLK, &fl) == 0) return;
+  const int err = errno;
+  if (err == EAGAIN || err == EACCES)
+    throw std::invalid_argument("journal '" + path + "' is in use by another process");
+  if (err != ENOLCK && err != EOPNOTSUPP && err != ENOSYS)
+    throw std::runtime_error("cannot lock journal '" + path + "': " + std::strerror(err));
+}
+
 std::string excerpt(const std::string& line) {
   return line.size() <= 80 ? line : line.substr(0, 77) + "...";
 }
@@ -114,9 +135,19 @@ Journal Journal::create(const std::string& path, const JournalHeader& header) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_APPEND | O_CLOEXEC, 0644);
   if (fd < 0) io_error("create journal", path, errno);
   Journal j(path, fd);
+  lock_journal(fd, path);
   write_all(fd, header_line(header), path);
   cube::sync_parent_directory(path);
   return j;
+}
+
+bool Journal::locked_by_another(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  flock fl = whole_file(F_WRLCK);
+  const bool held = ::fcntl(fd, F_GETLK, &fl) == 0 && fl.l_type != F_UNLCK;
+  ::close(fd);
+  return held;
 }
 
 Journal Journal::rewrite(const std::string& path, const JournalHeader& header,
@@ -139,7 +170,9 @@ Journal Journal::rewrite(const std::string& path, const JournalHeader& header,
   cube::durable_rename(tmp, path);
   const int afd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (afd < 0) io_error("reopen journal", path, errno);
-  return Journal(path, afd);
+  Journal j(path, afd);
+  lock_journal(afd, path);
+  return j;
 }
 
 Journal::Journal(Journal&& o) noexcept : path_(std::move(o.path_)), fd_(o.fd_) {

@@ -42,6 +42,11 @@ class Journal {
   Journal& operator=(Journal&&) = delete;
   ~Journal();
 
+  // Whether another process holds the journal at PATH (a run's journal is locked, fcntl F_WRLCK, for
+  // as long as the run has it open: a second guard beside CUBE.lock, which a cleanup script may
+  // delete). False when the file system has no record locks.
+  static bool locked_by_another(const std::string& path);
+
   // Appends committed cases (case_id, status) and syncs them to disk before returning; when that
   // fails (CubeIoError) the journal is cut back to what it was.
   void commit(const std::vector<std::pair<std::size_t, int>>& cases);

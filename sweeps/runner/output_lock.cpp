@@ -133,8 +133,13 @@ OutputLock::OutputLock(OutputLock&& o) noexcept : path_(std::move(o.path_)), fd_
 
 OutputLock::~OutputLock() {
   if (fd_ < 0) return;
-  // Removed while still held: a process waiting on this file finds it unlinked and looks again.
-  ::unlink(path_.c_str());
+  // Removed while still held (a process waiting on this file finds it unlinked and looks again), and
+  // only if the name is still this file's: someone may have removed it and another run made its own.
+  struct stat held {
+  }, named{};
+  if (::fstat(fd_, &held) == 0 && ::stat(path_.c_str(), &named) == 0 && held.st_ino == named.st_ino &&
+      held.st_dev == named.st_dev)
+    ::unlink(path_.c_str());
   ::close(fd_);
 }
 

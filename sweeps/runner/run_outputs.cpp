@@ -75,6 +75,15 @@ cube::CubeWriter create_cube(const OutputRequest& req, const std::string& run_id
 
 }  // namespace
 
+std::string resolve_output_path(const std::string& cube) {
+  std::error_code ec;
+  if (fs::is_symlink(fs::symlink_status(cube, ec)) && fs::exists(cube, ec)) {
+    const auto real = fs::canonical(cube, ec);
+    if (!ec) return real.string();
+  }
+  return cube;
+}
+
 std::string new_run_id() {
   std::random_device rd;
   const unsigned long long v = (static_cast<unsigned long long>(rd()) << 32) ^ rd();
@@ -94,6 +103,12 @@ RunOutputs open_outputs(const OutputRequest& req) {
   ::unlink((req.cube + ".creating").c_str());
   const bool have_journal = exists_at(journal_path);
   const bool have_cube = exists_at(req.cube);
+  // CUBE.lock can be deleted under a running writer (a cleanup script); the writer's journal lock
+  // still tells.
+  if (have_journal && Journal::locked_by_another(journal_path))
+    throw std::invalid_argument("'" + req.cube + "' is in use by another process, which holds its journal '" +
+                                journal_path + "' (and its lock file " + OutputLock::lock_path(req.cube) +
+                                " was removed): one rotorsweep run writes a cube at a time");
   if (!req.continuing && (have_journal || have_cube))
     throw std::invalid_argument("'" + (have_cube ? req.cube : journal_path) +
                                 "' already exists: use --resume to continue it, or remove it");

@@ -56,6 +56,11 @@ struct RunOutputs {
 // run) and cube::CubeIoError / std::runtime_error for the file system's; nothing is left behind then.
 RunOutputs open_outputs(const OutputRequest& request);
 
+// The file a cube path names: a symbolic link to an existing cube is followed, so that the lock, the
+// journal and the reserve are the real cube's whatever name a run is given (two names for one cube
+// would be two locks). Other paths are returned as they are.
+std::string resolve_output_path(const std::string& cube);
+
 // A new run id: 16 hex digits from std::random_device (provenance only: no value depends on it).
 std::string new_run_id();
 

@@ -360,6 +360,7 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
 
   const bool interrupted = stop_requested() && written < to_run.size();
   ::unlink(snapshot_path.c_str());  // the cube itself is readable once this run lets it go
+  ::unlink((snapshot_path + ".part").c_str());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
   if (!io_error) {
     try {
@@ -387,6 +388,22 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
                          " cases are committed in its journal: make room and run the same command with "
                          "--resume"),
         io_error->no_space);
+  }
+  // Exit 0 means every value is in the cube: it is read back whole (every variable, each chunk's
+  // checksum) and holds exactly the cases its journal commits.
+  try {
+    const cube::CubeSummary back = cube::inspect_cube(opt.cube);
+    const std::size_t held = back.ok + back.failed;
+    if (held != progress.committed())
+      throw std::runtime_error("it holds " + std::to_string(held) + " finished cases, its journal commits " +
+                               std::to_string(progress.committed()));
+  } catch (const std::exception& e) {
+    progress.summary("stopped");
+    throw cube::CubeIoError(
+        "'" + opt.cube + "' does not read back after the run: " + std::string(e.what()) +
+            "; its journal still records the committed cases: move the cube aside and run the "
+            "same command with --resume to compute them again",
+        false);
   }
   progress.summary(interrupted ? "interrupted" : "finished");
   std::fprintf(stderr, "rotorsweep: writer %.3f s of %.3f s wall (%.1f %%), %d threads\n", writer_s, wall,

@@ -52,6 +52,18 @@ grep -q "in use by pid $pid on host $(hostname)" second.err || fail "a second wr
 "$BIN" run spec.toml -o w.h5 >plain.out 2>plain.err
 [ $? -eq 2 ] && grep -q "in use by pid $pid" plain.err || fail "a plain second run: $(cat plain.err)"
 
+# The same cube under another name (a symbolic link), and with its lock file deleted by a cleanup:
+# still refused.
+ln -s w.h5 alias.h5
+"$BIN" run spec.toml -o alias.h5 --resume >alias.out 2>alias.err
+[ $? -eq 2 ] && grep -q "in use by pid $pid" alias.err || fail "a second writer through a symlink: $(cat alias.err)"
+[ -e alias.h5.lock ] && fail "the symlink got a lock file of its own"
+mv w.h5.lock moved.lock
+"$BIN" run spec.toml -o w.h5 --resume >nolock.out 2>nolock.err
+st=$?
+mv moved.lock w.h5.lock
+[ $st -eq 2 ] && grep -q "holds its journal" nolock.err || fail "a second writer without the lock file: $(cat nolock.err)"
+
 "$BIN" inspect w.h5 >busy.txt 2>&1 || fail "inspect of a cube being written exited $?: $(cat busy.txt)"
 grep -q "is being written by pid $pid" busy.txt || fail "inspect does not name the writer: $(cat busy.txt)"
 grep -q "progress (from its journal): [1-4] of 4 cases committed" busy.txt || fail "inspect progress: $(cat busy.txt)"

@@ -46,6 +46,15 @@ st=$?
 [ -z "$(ls -A disk)" ] || fail "a 2 MB disk: left behind: $(ls -A disk)"
 umount disk
 
+# Room for the reserve, not for the cube's 8 MB: the creation fails cleanly (exit 2, no crash while
+# HDF5 lets the half-made file go), nothing left.
+mount -t tmpfs -o size=6m tmpfs disk || fail "mount tmpfs"
+"$BIN" run fast.toml -o disk/c.h5 >/dev/null 2>mid.err
+st=$?
+[ $st -eq 2 ] && grep -q "no space left on disk" mid.err || fail "a 6 MB disk: exit $st: $(cat mid.err)"
+[ -z "$(ls -A disk)" ] || fail "a 6 MB disk: left behind: $(ls -A disk)"
+umount disk
+
 # Room for the cube, not for all its error messages: full during the run.
 mount -t tmpfs -o size=13m tmpfs disk || fail "mount tmpfs"
 "$BIN" run fast.toml -o disk/c.h5 >/dev/null 2>full.err

@@ -95,6 +95,27 @@ bounded 20 "$BIN" run o.toml -o o.h5 --events ev.jsonl
 bounded 60 "$BIN" case --loads-map nodir/map.csv --json
 expect2 "--loads-map in a missing folder" "--loads-map 'nodir/map.csv': the folder 'nodir' does not exist"
 
+# An output that is an input of the run: refused before anything is written.
+cp o.toml o.toml.before
+bounded 20 "$BIN" run o.toml -o o2.h5 --events o.toml
+expect2 "--events on the spec" "'o.toml' is the spec of this run"
+cmp -s o.toml o.toml.before || fail "--events on the spec changed the spec"
+
+# A cube damaged on disk (a flipped bit): a resume does not call it finished.
+cp o.h5 flip.h5
+cp o.h5.journal flip.h5.journal
+$PY - <<'PY'
+import h5py
+with h5py.File("flip.h5", "r") as f:
+    info = f["CT"].id.get_chunk_info(0)
+b = bytearray(open("flip.h5", "rb").read())
+b[info.byte_offset + 3] ^= 0x10
+open("flip.h5", "wb").write(b)
+PY
+bounded 20 "$BIN" run o.toml -o flip.h5 --resume
+[ $st -eq 2 ] && grep -q "does not read back after the run.*checksum does not match" err.txt ||
+  fail "a resume of a damaged cube: exit $st: $(cat err.txt)"
+
 # A failed resume leaves the journal as it was (no blank line appended).
 cp o.h5.journal journal.before
 printf '[sweep]\nname = "o"\n[axes]\n"flight.mu" = [1.5, 1.7]\n' >other.toml

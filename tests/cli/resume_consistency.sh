@@ -30,7 +30,8 @@ leftovers() {  # $1: cube; prints what a finished run must not leave beside it
 }
 
 # Options out of range: exit 2, nothing created.
-for opt in "--retry -1" "--retry 101" "--threads 0" "--threads -1" "--threads 2147483647"; do
+for opt in "--retry -1" "--retry 101" "--threads 0" "--threads -1" "--threads 2147483647" \
+  "--snapshot-every nan" "--snapshot-every 1e-320" "--snapshot-every -1"; do
   "$BIN" run fast.toml -o opt.h5 $opt >/dev/null 2>opt.err
   st=$?
   [ $st -eq 2 ] || fail "run $opt: exit $st, expected 2: $(cat opt.err)"
