@@ -14,6 +14,12 @@ option(ROTORSWEEP_NATIVE "Compile for the host CPU (-march=native); off gives a 
 option(ROTORSWEEP_TESTS "Build the test suite" ON)
 
 add_compile_options(-Wall -Wextra)
+# No implicit fused multiply-adds: gcc contracts a * b + c across statements by default (-ffp-contract=fast),
+# and which products it fuses depends on how the surrounding code was inlined, so a change that keeps
+# every formula moved the results' last bits (and through the trim's tolerance, the trim itself). Off,
+# a result is a function of the arithmetic written, the same in the gcc and clang builds; the kernels
+# ask for their FMAs explicitly (xsimd::fma). Measured: no change in the time per revolution.
+add_compile_options(-ffp-contract=off)
 if(ROTORSWEEP_NATIVE)
   add_compile_options(-march=native)
 else()

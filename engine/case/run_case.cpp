@@ -47,7 +47,11 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
     t[5] = 0.0;
   }
   auto inflow = inflow::make_inflow(cfg.inflow.model);
-  inflow->update({mu, t[4], cfg.flight.CW});
+  {
+    std::vector<double> start(static_cast<std::size_t>(inflow->state_size()));
+    inflow->initial_state(cfg.flight.CW, start.data());
+    inflow->update({mu, t[4]}, start.data());
+  }
   dynamics::PeriodicSolver solver(m, *inflow, cfg.solver.rtol, cfg.solver.atol);
   dynamics::PeriodicOptions po;
   po.samples_per_rev = cfg.solver.steps_per_rev;

@@ -39,8 +39,14 @@ CoupledRhs::CoupledRhs(const RotorModel& model, const inflow::InflowModel& inflo
   actuator_ = actuators::ActuatorEvaluator(m_.afc, m_.microflap);
   cq_.assign(static_cast<std::size_t>(na) * m_.nq, 0.0);
   if (m_.nq > kMaxModal) throw std::invalid_argument("too many modes: at most 24 modal coordinates");
-  for (auto* v : {&snap_.alpha_eff, &snap_.mach, &snap_.cl, &snap_.cm, &snap_.cd, &snap_.ut, &snap_.up})
+  for (auto* v :
+       {&snap_.alpha_eff, &snap_.mach, &snap_.cl, &snap_.cm, &snap_.cd, &snap_.ut, &snap_.up, &snap_.u})
     v->assign(na, 0.0);
+  r_.resize(na);
+  for (int i = 0; i < na; ++i) r_[i] = m_.e + m_.aero.x[i];
+  for (auto* v : {&lam_i_, &lam_i_rate_, &ux_i_, &ux_i_rate_, &uy_i_, &uy_i_rate_}) v->assign(na, 0.0);
+  induced_ = {lam_i_.data(),     lam_i_rate_.data(), ux_i_.data(),
+              ux_i_rate_.data(), uy_i_.data(),       uy_i_rate_.data()};
 }
 
 int CoupledRhs::derivatives(double psi, const double* y, double* ydot) {
@@ -150,15 +156,19 @@ void CoupledRhs::evaluate(double psi, const double* y, double* ydot, RootLoads* 
     qD[j] = Dual(q[j], qd[j]);
     qdD[j] = Dual(qd[j], 0.0);
   }
-  const double h = 1e-6;
+  // The induced velocity at every station at once, with its exact azimuth rate (inflow_model.hpp).
+  inflow_.induced(psi, r_, induced_);
+  const bool inplane = inflow_.has_inplane();
   for (int i = 0; i < na; ++i) {
     ElasticAxisState<Dual> e;
     elastic_axis_state(m_, at, i, qD, qdD, e);
-    const double r = m_.e + at.x[i];
-    const double lam = lam_free + inflow_.induced(r, psi);
-    const double lam_rate = (inflow_.induced(r, psi + h) - inflow_.induced(r, psi - h)) / (2.0 * h);
+    const Dual lam(lam_free + lam_i_[i], lam_i_rate_[i]);
     SectionVelocity<Dual> sv;
-    section_velocity(m_, e, Dual(psi, 1.0), Dual(mu, 0.0), Dual(mu_y, 0.0), Dual(lam, lam_rate), sv);
+    if (inplane)
+      section_velocity(m_, e, Dual(psi, 1.0), Dual(mu + ux_i_[i], ux_i_rate_[i]),
+                       Dual(mu_y + uy_i_[i], uy_i_rate_[i]), lam, sv);
+    else
+      section_velocity(m_, e, Dual(psi, 1.0), Dual(mu, 0.0), Dual(mu_y, 0.0), lam, sv);
     const Pitch th = pitch(m_, controls_, at.x[i], psi);
     const Dual alpha = Dual(th.value, th.rate) + e.phi;
     // U = U_T (seed 4.6), made positive and smooth through the reverse-flow boundary U_T = 0: a kink
@@ -299,6 +309,7 @@ void CoupledRhs::evaluate(double psi, const double* y, double* ydot, RootLoads* 
     snap_.cl[i] = cl_[i];
     snap_.cm[i] = cm_[i];
     snap_.cd[i] = cd_[i];
+    snap_.u[i] = U;
   }
 
   if (ydot) {

@@ -31,6 +31,7 @@ using RootLoads = std::array<double, 6>;  // Fx Fy Fz Mx My Mz
 // Section quantities at the aerodynamic stations from the last evaluation (for loads maps).
 struct SectionSnapshot {
   std::vector<double> alpha_eff, mach, cl, cm, cd, ut, up;
+  std::vector<double> u;  // the section speed U (by Omega R) the loads use
 };
 
 class CoupledRhs {
@@ -64,7 +65,11 @@ class CoupledRhs {
   std::vector<double> a_, cq_;                     // dW0dot/dqdd and (C q) per station, [station * nq + k]
   std::vector<double> dy_, dz_, v1_, w1_;          // air velocity direction and slopes per station
   std::vector<double> p5y_, p5z_, mx_;             // aerodynamic force and moment per length, "5" frame
-  std::vector<aero::RfaCoeffs> coeffs_;    // RFA coefficients per station, computed once per evaluation
+  std::vector<aero::RfaCoeffs> coeffs_;  // RFA coefficients per station, computed once per evaluation
+  std::vector<double> r_;                // the stations' radial positions / R
+  // The induced velocity at the stations (normal, in-plane x1, y1) and their azimuth rates.
+  std::vector<double> lam_i_, lam_i_rate_, ux_i_, ux_i_rate_, uy_i_, uy_i_rate_;
+  inflow::InducedVelocity induced_;
   actuators::ActuatorEvaluator actuator_;  // jet ROM or microflap work space (inactive without one)
   SectionSnapshot snap_;
 };

@@ -13,7 +13,9 @@ PeriodicSolver::PeriodicSolver(const RotorModel& model, inflow::InflowModel& inf
       cvode_(
           model.state_size(),
           [this](double t, const double* y, double* yd) { return rhs_.derivatives(t, y, yd); }, rtol, atol),
-      inflow_ct_(model.config.flight.CW) {}
+      inflow_state_(inflow.state_size()) {
+  inflow_.initial_state(model.config.flight.CW, inflow_state_.data());
+}
 
 std::vector<double> PeriodicSolver::rest_state(const Controls& controls) {
   std::vector<double> y(m_.state_size(), 0.0);
@@ -26,7 +28,8 @@ PeriodicResult PeriodicSolver::solve(const Controls& controls, std::vector<doubl
                                      const PeriodicOptions& opt, LoadsMap* map) {
   PeriodicResult res;
   rhs_.set_controls(controls);
-  inflow_.update({controls.mu, controls.alpha_R, inflow_ct_});
+  const inflow::FlightState flight{controls.mu, controls.alpha_R};
+  inflow_.update(flight, inflow_state_.data());
   const int n = opt.samples_per_rev;
   const int nq = m_.nq;
   const double two_pi = 2.0 * std::numbers::pi;
@@ -50,10 +53,19 @@ PeriodicResult PeriodicSolver::solve(const Controls& controls, std::vector<doubl
       v->assign(static_cast<std::size_t>(n) * m_.aero.n, 0.0);
   }
 
+  // The circulation the inflow model asks for, sampled with the root loads (Gamma = U b C_l, the
+  // Kutta-Joukowski lift rho U Gamma of the section).
+  const int na = m_.aero.n;
+  std::vector<double> circulation;
+  if (inflow_.needs_circulation()) circulation.assign(static_cast<std::size_t>(n) * na, 0.0);
+  std::vector<double> stations(na);
+  for (int i = 0; i < na; ++i) stations[i] = m_.e + m_.aero.x[i];
+
   // Blocks scaled together in the acceleration: q, dq, then each aerodynamic state component.
-  // The last entry is the thrust coefficient the inflow was updated with: the revolution map acts on
-  // (state, inflow), and the once-per-revolution inflow update alone can oscillate (near zero thrust
-  // dlambda/dC_T is unbounded), so the mixing includes it.
+  // The last block is the inflow model's state (uniform, linear: the thrust coefficient it was
+  // updated with): the revolution map acts on (blade state, inflow state), and the once-per-revolution
+  // inflow update alone can oscillate (near zero thrust dlambda/dC_T is unbounded), so the mixing
+  // includes it.
   const int ny = m_.state_size();
   std::vector<std::pair<int, int>> blocks{{0, nq}, {nq, 2 * nq}};
   for (int k = 0; k < m_.aero_states_per_station; ++k)
@@ -62,9 +74,10 @@ PeriodicResult PeriodicSolver::solve(const Controls& controls, std::vector<doubl
   for (int k = 0; k < kernels::kAfcStates && m_.afc.active(); ++k)
     blocks.push_back({xa + k * m_.afc.count(), xa + (k + 1) * m_.afc.count()});
   if (m_.microflap.active()) blocks.push_back({xa, xa + m_.microflap.count()});  // the flap deflections
-  blocks.push_back({ny, ny + 1});
-  std::vector<double> ext_start(ny + 1), ext_end(ny + 1);
-  double ct_used = inflow_ct_;
+  const int ni = inflow_.state_size();
+  blocks.push_back({ny, ny + ni});
+  std::vector<double> ext_start(ny + ni), ext_end(ny + ni);
+  std::vector<double> inflow_next(ni);
   AndersonMixer mixer(opt.acceleration_depth, blocks);
   std::vector<double> y_start;
   Eigen::Matrix<double, 19, 1> prev = Eigen::Matrix<double, 19, 1>::Constant(NAN);
@@ -80,6 +93,11 @@ PeriodicResult PeriodicSolver::solve(const Controls& controls, std::vector<doubl
       double w = 0.0;
       for (int j = 0; j < m_.nw; ++j) w += tip[j] * y[j];
       wtip[k] = w;
+      if (!circulation.empty()) {
+        const SectionSnapshot& s = rhs_.snapshot();
+        double* g = circulation.data() + static_cast<std::size_t>(k) * na;
+        for (int i = 0; i < na; ++i) g[i] = s.u[i] * m_.semichord * s.cl[i];
+      }
       if (map) {
         const SectionSnapshot& s = rhs_.snapshot();
         const std::size_t o = static_cast<std::size_t>(k) * m_.aero.n;
@@ -110,8 +128,8 @@ PeriodicResult PeriodicSolver::solve(const Controls& controls, std::vector<doubl
     // The hub carries the blades' weight too; the thrust is the aerodynamic part.
     res.CT = (res.hub.mean[2] + m_.blades * m_.blade_weight() * std::cos(controls.alpha_R)) *
              m_.thrust_coefficient_scale();
-    double ct_next = res.CT;
     res.lambda_mean = inflow_.lambda_mean();
+    inflow_.state_from({res.CT, n, stations, circulation}, inflow_next.data());
     hub::harmonic(wtip, 1, res.tip_flap_1c, res.tip_flap_1s);
 
     Eigen::Matrix<double, 19, 1> z;
@@ -136,15 +154,14 @@ PeriodicResult PeriodicSolver::solve(const Controls& controls, std::vector<doubl
     if (rev >= 1) {
       std::copy(y_start.begin(), y_start.end(), ext_start.begin());
       std::copy(y.begin(), y.end(), ext_end.begin());
-      ext_start[ny] = ct_used;
-      ext_end[ny] = ct_next;
+      std::copy(inflow_state_.begin(), inflow_state_.end(), ext_start.begin() + ny);
+      std::copy(inflow_next.begin(), inflow_next.end(), ext_end.begin() + ny);
       mixer.mix(ext_start, ext_end);
       std::copy(ext_end.begin(), ext_end.begin() + ny, y.begin());
-      ct_next = ext_end[ny];
+      std::copy(ext_end.begin() + ny, ext_end.end(), inflow_next.begin());
     }
-    ct_used = ct_next;
-    inflow_ct_ = ct_used;
-    inflow_.update({controls.mu, controls.alpha_R, ct_used});
+    inflow_state_ = inflow_next;
+    inflow_.update(flight, inflow_state_.data());
   }
   if (!res.converged && res.message.empty())
     res.message = "no periodic steady state within " + std::to_string(opt.max_revolutions) +

@@ -64,7 +64,7 @@ class PeriodicSolver {
   inflow::InflowModel& inflow_;
   CoupledRhs rhs_;
   CvodeSolver cvode_;
-  double inflow_ct_;  // the thrust coefficient the inflow model was last updated with
+  std::vector<double> inflow_state_;  // the state the inflow model was last updated with (inflow_model.hpp)
 };
 
 }  // namespace rs::dynamics

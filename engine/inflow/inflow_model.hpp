@@ -1,32 +1,80 @@
 #pragma once
-// The inflow interface. A model is updated ONCE PER REVOLUTION, outside the ODE integrator (DESIGN §3),
-// from the flight condition and the mean thrust of the revolution just finished; during a revolution it
-// is a pure, cheap function of (r, psi). A free wake will implement the same interface later.
+// The inflow interface (DESIGN.md §3: the inflow is updated ONCE PER REVOLUTION, outside the ODE
+// integrator; during a revolution it is a cheap function of the blade's stations and the azimuth).
 //
-// Conventions: nondimensional (R = 1, Omega = 1, velocities by Omega R); lambda positive DOWN through
-// the disk; psi = 0 over the tail, rotor counter-clockwise seen from above (seed B.2).
+// A model owns a small state vector, what it builds the inflow from (uniform and linear momentum
+// inflow: the thrust coefficient C_T; a wake: its circulation). The periodic solve iterates that state
+// with the blade's (Anderson mixing: engine/dynamics/periodic_response.hpp): each revolution the model
+// says which state the revolution implies (state_from, given what the revolution recorded), the solver
+// mixes it with the state it used, and update() rebuilds the inflow from the mixed state.
+//
+// During a revolution the right-hand side asks once per evaluation for the induced velocity at all
+// aerodynamic stations at one azimuth (induced): normal and in-plane components and their azimuth
+// rates, written into caller-owned station-major arrays — one virtual call per evaluation, no
+// allocation, exact rates.
+//
+// Conventions: nondimensional (R = 1, Omega = 1, velocities by Omega R, circulation by Omega R^2);
+// the normal component lambda_i is positive DOWN through the disk; in-plane components are along
+// x1 (aft) and y1 (starboard) of the hub frame; psi = 0 over the tail, rotor counter-clockwise seen
+// from above (seed B.2).
 #include <memory>
+#include <span>
 
 #include "engine/config/case_config.hpp"
 
 namespace rs::inflow {
 
-struct InflowUpdate {
+struct FlightState {
   double mu = 0.0;       // advance ratio, >= 0
   double alpha_R = 0.0;  // shaft forward tilt, rad; freestream component through the disk = mu tan(alpha_R)
-  double CT = 0.0;       // mean thrust coefficient T / (rho pi R^2 (Omega R)^2) of the last revolution
+};
+
+// What one revolution of the reference blade did, sampled at `samples` azimuths psi_k = 2 pi k /
+// samples, at the aerodynamic stations r (by R).
+struct RevolutionRecord {
+  double CT = 0.0;  // mean thrust coefficient T / (rho pi R^2 (Omega R)^2)
+  int samples = 0;
+  std::span<const double> r;
+  // Bound circulation Gamma / (Omega R^2) = U c C_l / 2, [sample * stations + station]; recorded only
+  // when the model asks for it (needs_circulation), else empty.
+  std::span<const double> circulation;
+};
+
+// Caller-owned, station-major outputs of InflowModel::induced (each of length r.size()). The in-plane
+// arrays are written only by a model with has_inplane().
+struct InducedVelocity {
+  double* normal = nullptr;       // lambda_i, positive down
+  double* normal_rate = nullptr;  // d lambda_i / d psi at the fixed stations
+  double* x = nullptr;            // in-plane, along x1
+  double* x_rate = nullptr;
+  double* y = nullptr;  // in-plane, along y1
+  double* y_rate = nullptr;
 };
 
 class InflowModel {
  public:
   virtual ~InflowModel() = default;
-  // Once per revolution. Throws std::invalid_argument for a non-finite input, mu < 0 or |alpha_R| >= pi/2.
-  virtual void update(const InflowUpdate&) = 0;
-  // Induced inflow lambda_i at (r, psi), positive down, by Omega R.
-  virtual double induced(double r, double psi) const = 0;
-  // Total inflow mu tan(alpha_R) + lambda_i,mean (disk mean).
+
+  // Size of the model's state (>= 1) and its value before any revolution (the thrust coefficient
+  // taken as CW: a rotor starts carrying its weight).
+  virtual int state_size() const = 0;
+  virtual void initial_state(double CW, double* state) const = 0;
+  // Whether state_from needs the revolution's circulation.
+  virtual bool needs_circulation() const { return false; }
+  // The state the revolution implies (uniform, linear: its C_T).
+  virtual void state_from(const RevolutionRecord& record, double* state) const = 0;
+  // Once per revolution: rebuilds the inflow from a state. Throws std::invalid_argument for a
+  // non-finite input, mu < 0 or |alpha_R| >= pi/2.
+  virtual void update(const FlightState& flight, const double* state) = 0;
+
+  // Induced velocity at stations r at azimuth psi (no allocation).
+  virtual void induced(double psi, std::span<const double> r, const InducedVelocity& out) const = 0;
+  // Whether induced() writes in-plane components (uniform and linear: no; they are zero).
+  virtual bool has_inplane() const { return false; }
+
+  // Total inflow mu tan(alpha_R) + lambda_i,mean (disk mean), and the disk (area-weighted) mean of the
+  // induced part.
   virtual double lambda_mean() const = 0;
-  // Disk (area-weighted) mean of the induced inflow.
   virtual double lambda_induced_mean() const = 0;
 };
 

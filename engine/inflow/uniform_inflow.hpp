@@ -1,14 +1,14 @@
 #pragma once
-// Uniform momentum inflow (Glauert): one lambda_i over the whole disk, from the mean C_T of the last
-// revolution.
-#include "engine/inflow/inflow_model.hpp"
+// Uniform momentum inflow (Glauert): one lambda_i over the whole disk, from the thrust coefficient of
+// the model's state.
+#include "engine/inflow/thrust_state.hpp"
 
 namespace rs::inflow {
 
-class UniformInflow final : public InflowModel {
+class UniformInflow final : public ThrustStateInflow {
  public:
-  void update(const InflowUpdate& u) override;
-  double induced(double /*r*/, double /*psi*/) const override { return lambda_i_; }
+  void update(const FlightState& flight, const double* state) override;
+  void induced(double psi, std::span<const double> r, const InducedVelocity& out) const override;
   double lambda_mean() const override { return lambda_; }
   double lambda_induced_mean() const override { return lambda_i_; }
 

@@ -29,7 +29,8 @@ TEST(CoupledBlade, VacuumLinearisationReproducesTheModalFrequencies) {
                            "blade.damping_ratio=0", "flight.mu=0"});
   const auto m = rs::dynamics::make_rotor_model(cfg);
   auto inflow = rs::inflow::make_inflow(cfg.inflow.model);
-  inflow->update({0.0, 0.0, 0.0});
+  const double no_thrust = 0.0;
+  inflow->update({0.0, 0.0}, &no_thrust);
   rs::dynamics::CoupledRhs rhs(m, *inflow);
   rhs.set_controls({});
   std::vector<double> y(m.state_size(), 0.0), f0(m.state_size()), f1(m.state_size());
@@ -71,7 +72,8 @@ Hover hover(double theta0) {
                            "blade.lag_frequency=6", "blade.torsion_frequency=40"});
   const auto m = rs::dynamics::make_rotor_model(cfg);
   auto inflow = rs::inflow::make_inflow(rs::InflowModel::uniform);
-  inflow->update({0.0, 0.0, 0.005});
+  const double ct_start = 0.005;
+  inflow->update({0.0, 0.0}, &ct_start);
   rs::dynamics::PeriodicSolver solver(m, *inflow, 1e-8, 1e-10);
   rs::dynamics::Controls c;
   c.theta0 = theta0;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 #include "engine/inflow/drees.hpp"
 #include "engine/inflow/inflow_model.hpp"
@@ -55,17 +56,51 @@ TEST(Momentum, ZeroAndNegativeThrustAreSignPreserving) {
   EXPECT_THROW(solve_momentum_inflow(0.1, NAN, 0.005), std::invalid_argument);
 }
 
+// The induced field at stations r, psi (InflowModel::induced, batched).
+struct Field {
+  std::vector<double> normal, rate, x, xr, y, yr;
+  explicit Field(std::size_t n) : normal(n), rate(n), x(n), xr(n), y(n), yr(n) {}
+  InducedVelocity out() { return {normal.data(), rate.data(), x.data(), xr.data(), y.data(), yr.data()}; }
+};
+double induced_at(const InflowModel& m, double r, double psi) {
+  Field f(1);
+  const double rr[1] = {r};
+  m.induced(psi, rr, f.out());
+  return f.normal[0];
+}
+void update(InflowModel& m, double mu, double alpha_R, double CT) {
+  m.update({mu, alpha_R}, &CT);
+}
+
 TEST(UniformInflow, MatchesMomentumAndIsUniform) {
   auto model = make_inflow(rs::InflowModel::uniform);
   EXPECT_EQ(model->lambda_mean(), 0.0);  // before the first update
-  model->update({0.3, 0.05, 0.005});
+  update(*model, 0.3, 0.05, 0.005);
   const auto m = solve_momentum_inflow(0.3, 0.3 * std::tan(0.05), 0.005);
   EXPECT_DOUBLE_EQ(model->lambda_mean(), m.lambda);
   EXPECT_DOUBLE_EQ(model->lambda_induced_mean(), m.lambda_induced);
-  EXPECT_DOUBLE_EQ(model->induced(0.3, 1.0), m.lambda_induced);
-  EXPECT_DOUBLE_EQ(model->induced(1.0, 4.0), m.lambda_induced);
-  EXPECT_THROW(model->update({0.3, 2.0, 0.005}), std::invalid_argument);
-  EXPECT_THROW(model->update({-0.3, 0.0, 0.005}), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(induced_at(*model, 0.3, 1.0), m.lambda_induced);
+  EXPECT_DOUBLE_EQ(induced_at(*model, 1.0, 4.0), m.lambda_induced);
+  EXPECT_FALSE(model->has_inplane());
+  EXPECT_THROW(update(*model, 0.3, 2.0, 0.005), std::invalid_argument);
+  EXPECT_THROW(update(*model, -0.3, 0.0, 0.005), std::invalid_argument);
+}
+
+// The momentum models' state is the thrust coefficient: C_W before any revolution, then each
+// revolution's C_T; the circulation is not asked for.
+TEST(UniformInflow, StateIsTheThrustCoefficient) {
+  for (const auto kind : {rs::InflowModel::uniform, rs::InflowModel::linear}) {
+    auto model = make_inflow(kind);
+    ASSERT_EQ(model->state_size(), 1);
+    EXPECT_FALSE(model->needs_circulation());
+    double s = 0.0;
+    model->initial_state(0.0061, &s);
+    EXPECT_EQ(s, 0.0061);
+    RevolutionRecord rec;
+    rec.CT = 0.0048;
+    model->state_from(rec, &s);
+    EXPECT_EQ(s, 0.0048);
+  }
 }
 
 TEST(Drees, CoefficientsMatchHandValues) {
@@ -86,20 +121,19 @@ TEST(Drees, CoefficientsMatchHandValues) {
 
 TEST(LinearInflow, MoreInflowAtTheRearAndOnTheRetreatingSide) {
   auto model = make_inflow(rs::InflowModel::linear);
-  model->update({0.3, 0.05, 0.005});
+  update(*model, 0.3, 0.05, 0.005);
   // psi = 0 is over the tail (aft), psi = pi/2 the advancing (starboard) side.
-  EXPECT_GT(model->induced(0.8, 0.0), model->induced(0.8, pi));
-  EXPECT_LT(model->induced(0.8, 0.5 * pi), model->induced(0.8, 1.5 * pi));
-  EXPECT_DOUBLE_EQ(model->induced(0.0, 1.234), model->lambda_induced_mean());
+  EXPECT_GT(induced_at(*model, 0.8, 0.0), induced_at(*model, 0.8, pi));
+  EXPECT_LT(induced_at(*model, 0.8, 0.5 * pi), induced_at(*model, 0.8, 1.5 * pi));
+  EXPECT_DOUBLE_EQ(induced_at(*model, 0.0, 1.234), model->lambda_induced_mean());
 }
 
 TEST(LinearInflow, DiskMeanEqualsUniformValue) {
   auto linear = make_inflow(rs::InflowModel::linear);
   auto uniform = make_inflow(rs::InflowModel::uniform);
   for (double mu : {0.0, 0.1, 0.3}) {
-    const InflowUpdate u{mu, 0.04, 0.006};
-    linear->update(u);
-    uniform->update(u);
+    update(*linear, mu, 0.04, 0.006);
+    update(*uniform, mu, 0.04, 0.006);
     EXPECT_DOUBLE_EQ(linear->lambda_induced_mean(), uniform->lambda_induced_mean());
     EXPECT_DOUBLE_EQ(linear->lambda_mean(), uniform->lambda_mean());
     // Area-weighted mean (1/pi) int int lambda_i r dr dpsi: Gauss-Legendre (3 points, exact for the
@@ -111,8 +145,26 @@ TEST(LinearInflow, DiskMeanEqualsUniformValue) {
     for (int i = 0; i < 3; ++i) {
       const double r = 0.5 * (1.0 + xg[i]);
       for (int j = 0; j < m; ++j)
-        sum += 0.5 * wg[i] * r * (2.0 * pi / m) * linear->induced(r, 2.0 * pi * j / m);
+        sum += 0.5 * wg[i] * r * (2.0 * pi / m) * induced_at(*linear, r, 2.0 * pi * j / m);
     }
     EXPECT_NEAR(sum / pi, uniform->lambda_induced_mean(), 1e-15) << "mu = " << mu;
+  }
+}
+
+// The batched answer at many stations equals the field at each, and its azimuth rate equals a central
+// difference of the field (h = 1e-5: truncation ~ h^2 lambda = 1e-12, round-off ~ 1e-16 / h = 1e-11).
+TEST(LinearInflow, BatchedFieldAndExactRate) {
+  auto model = make_inflow(rs::InflowModel::linear);
+  update(*model, 0.25, 0.03, 0.006);
+  const std::vector<double> r = {0.2, 0.35, 0.5, 0.75, 0.9, 1.0};
+  Field f(r.size());
+  for (double psi : {0.0, 0.7, 2.1, 3.9, 5.5}) {
+    model->induced(psi, r, f.out());
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      EXPECT_DOUBLE_EQ(f.normal[i], induced_at(*model, r[i], psi));
+      const double h = 1e-5;
+      const double fd = (induced_at(*model, r[i], psi + h) - induced_at(*model, r[i], psi - h)) / (2.0 * h);
+      EXPECT_NEAR(f.rate[i], fd, 1e-10) << r[i] << " " << psi;
+    }
   }
 }

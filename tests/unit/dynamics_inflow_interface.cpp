@@ -1,0 +1,139 @@
+// The inflow interface in the blade's periodic solve (engine/inflow/inflow_model.hpp).
+// References: the interface's former evaluation (a central-difference azimuth rate, h = 1e-6, kept
+// here as a wrapper), and the loads map of the same revolution (an independent path to C_l and U).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <vector>
+
+#include "engine/config/config_loader.hpp"
+#include "engine/dynamics/periodic_response.hpp"
+#include "engine/inflow/inflow_model.hpp"
+
+namespace {
+using namespace rs::inflow;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// A model's field with its azimuth rate taken by central difference, as the right-hand side did before
+// the interface had rates (the error of that rate: truncation ~ h^2 = 1e-12 relative, round-off
+// ~ 1e-16 / h = 1e-10 relative).
+class CentralDifferenceRate final : public InflowModel {
+ public:
+  explicit CentralDifferenceRate(std::unique_ptr<InflowModel> inner) : inner_(std::move(inner)) {}
+  int state_size() const override { return inner_->state_size(); }
+  void initial_state(double CW, double* s) const override { inner_->initial_state(CW, s); }
+  void state_from(const RevolutionRecord& r, double* s) const override { inner_->state_from(r, s); }
+  void update(const FlightState& f, const double* s) override { inner_->update(f, s); }
+  void induced(double psi, std::span<const double> r, const InducedVelocity& out) const override {
+    const double h = 1e-6;
+    std::vector<double>&a = plus_, &b = minus_, &rate = scratch_;
+    a.resize(r.size());
+    b.resize(r.size());
+    rate.resize(r.size());
+    inner_->induced(psi + h, r, {a.data(), rate.data()});
+    inner_->induced(psi - h, r, {b.data(), rate.data()});
+    inner_->induced(psi, r, {out.normal, rate.data()});
+    for (std::size_t i = 0; i < r.size(); ++i) out.normal_rate[i] = (a[i] - b[i]) / (2.0 * h);
+  }
+  double lambda_mean() const override { return inner_->lambda_mean(); }
+  double lambda_induced_mean() const override { return inner_->lambda_induced_mean(); }
+
+ private:
+  std::unique_ptr<InflowModel> inner_;
+  mutable std::vector<double> plus_, minus_, scratch_;
+};
+
+// Uniform inflow that also asks for the circulation and keeps the last record it was given.
+class RecordingInflow final : public InflowModel {
+ public:
+  RecordingInflow() : inner_(make_inflow(rs::InflowModel::uniform)) {}
+  int state_size() const override { return 1; }
+  void initial_state(double CW, double* s) const override { inner_->initial_state(CW, s); }
+  bool needs_circulation() const override { return true; }
+  void state_from(const RevolutionRecord& r, double* s) const override {
+    samples = r.samples;
+    stations.assign(r.r.begin(), r.r.end());
+    circulation.assign(r.circulation.begin(), r.circulation.end());
+    inner_->state_from(r, s);
+  }
+  void update(const FlightState& f, const double* s) override { inner_->update(f, s); }
+  void induced(double psi, std::span<const double> r, const InducedVelocity& out) const override {
+    inner_->induced(psi, r, out);
+  }
+  double lambda_mean() const override { return inner_->lambda_mean(); }
+  double lambda_induced_mean() const override { return inner_->lambda_induced_mean(); }
+  mutable int samples = 0;
+  mutable std::vector<double> stations, circulation;
+
+ private:
+  std::unique_ptr<InflowModel> inner_;
+};
+
+rs::dynamics::Controls mu30_controls() {
+  rs::dynamics::Controls c;
+  c.theta0 = 8.5 * kDeg;
+  c.theta1c = 0.1 * kDeg;
+  c.theta1s = -4.5 * kDeg;
+  c.alpha_R = 5.3 * kDeg;
+  c.phi_R = 2.1 * kDeg;
+  c.mu = 0.3;
+  return c;
+}
+
+rs::dynamics::PeriodicResult respond(const rs::dynamics::RotorModel& m, InflowModel& inflow,
+                                     rs::dynamics::LoadsMap* map = nullptr) {
+  rs::dynamics::PeriodicSolver solver(m, inflow, 1e-7, 1e-9);
+  const auto c = mu30_controls();
+  std::vector<double> y = solver.rest_state(c);
+  rs::dynamics::PeriodicOptions po;
+  po.tolerance = 1e-7;
+  po.max_revolutions = 80;
+  return solver.solve(c, y, po, map);
+}
+
+// Linear inflow with its exact azimuth rate against the former central-difference rate: the periodic
+// response at fixed controls agrees to the integration's accuracy (tolerances 1e-7, periodicity 1e-7):
+// the 4/rev hub loads to 1e-4 of their size, the mean loads to 1e-6 of the thrust.
+TEST(InflowInterface, LinearExactRateMatchesTheCentralDifference) {
+  const auto cfg = rs::load_case_config("", {"flight.mu=0.3", "inflow.model=linear"});
+  const auto m = rs::dynamics::make_rotor_model(cfg);
+  auto exact = make_inflow(rs::InflowModel::linear);
+  CentralDifferenceRate fd(make_inflow(rs::InflowModel::linear));
+  const auto a = respond(m, *exact);
+  const auto b = respond(m, fd);
+  ASSERT_TRUE(a.converged && b.converged) << a.message << " / " << b.message;
+  const double hsize = a.hub.harmonics.cwiseAbs().maxCoeff();
+  EXPECT_LT((a.hub.harmonics - b.hub.harmonics).cwiseAbs().maxCoeff(), 1e-4 * hsize);
+  EXPECT_LT((a.hub.mean - b.hub.mean).cwiseAbs().maxCoeff(), 1e-6 * std::abs(a.hub.mean[2]));
+  EXPECT_NEAR(a.CT, b.CT, 1e-6 * a.CT);
+}
+
+// A model that asks for the circulation gets Gamma = U b C_l of the revolution just integrated, at
+// the stations and azimuths of the loads map (U = sqrt(U_T^2 + U_min^2), the smoothed section speed).
+TEST(InflowInterface, CirculationIsRecordedWhenAskedFor) {
+  const auto cfg = rs::load_case_config("", {"flight.mu=0.3"});
+  const auto m = rs::dynamics::make_rotor_model(cfg);
+  RecordingInflow inflow;
+  rs::dynamics::LoadsMap map;
+  const auto res = respond(m, inflow, &map);
+  ASSERT_TRUE(res.converged) << res.message;
+  ASSERT_EQ(inflow.samples, map.samples);
+  ASSERT_EQ(inflow.stations.size(), static_cast<std::size_t>(map.stations));
+  ASSERT_EQ(inflow.circulation.size(), static_cast<std::size_t>(map.samples * map.stations));
+  double peak = 0.0;
+  for (int k = 0; k < map.samples; ++k)
+    for (int i = 0; i < map.stations; ++i) {
+      const std::size_t o = static_cast<std::size_t>(k) * map.stations + i;
+      const double U = std::hypot(map.ut[o], m.min_section_speed);
+      EXPECT_NEAR(inflow.circulation[o], U * m.semichord * map.cl[o], 1e-15) << k << " " << i;
+      peak = std::max(peak, inflow.circulation[o]);
+    }
+  EXPECT_DOUBLE_EQ(inflow.stations.front(), map.r.front());
+  // Plausible size: Gamma / (Omega R^2) ~ C_T / (sigma ...) ~ 0.01 for a loaded rotor.
+  EXPECT_GT(peak, 0.003);
+  EXPECT_LT(peak, 0.05);
+}
+
+}  // namespace
