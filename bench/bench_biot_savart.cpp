@@ -8,10 +8,10 @@
 //     switch on the core model inside the loop.
 // Prints the rates, their ratios, and the vector kernel's FP64 rate against this core's FMA peak:
 // 71 floating-point operations per interaction (counted in kernels/biot_savart.cpp, an FMA as 2, a
-// square root or division as 1), peak = clock (cpu MHz of /proc/cpuinfo) x 16 (two 4-wide FMA pipes
-// for AVX2 / 8-wide pipes would be 32 for AVX-512) - the nominal clock, not the boost clock, so the
-// fraction is an upper estimate. A timing program, not a test: the results of the three are compared
-// (largest relative difference) only to show they compute the same field.
+// square root or division as 1), peak = clock (cpu MHz of /proc/cpuinfo) x 2 FMA pipes x 2 x the lanes
+// of the instruction set the kernel dispatched to (16 for AVX2, 32 for AVX-512) - the nominal clock,
+// not the boost clock, so the fraction is an upper estimate. A timing program, not a test: the results of the
+// three are compared (largest relative difference) only to show they compute the same field.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -25,6 +25,7 @@
 #include <xsimd/xsimd.hpp>
 
 #include "kernels/biot_savart.hpp"
+#include "kernels/simd_archs.hpp"
 
 namespace {
 
@@ -182,7 +183,7 @@ int main(int argc, char** argv) {
                                        {vu.data(), vv.data(), vw.data()});
   });
   const double n = static_cast<double>(nt) * static_cast<double>(ns);
-  const double lanes = static_cast<double>(xsimd::batch<double>::size);
+  const double lanes = static_cast<double>(rs::kernels::kernel_lanes());
   const double mhz = cpu_mhz();
   const double peak = mhz * 1e6 * 2.0 * 2.0 * lanes;  // two FMA pipes x (multiply + add) x lanes
   const double gflops = kFlopsPerInteraction * n / simd_s;
@@ -191,7 +192,7 @@ int main(int argc, char** argv) {
   std::printf("  OLAF-style scalar loop      %8.1f M interactions/s\n", n / olaf_s / 1e6);
   std::printf("  kernel scalar reference     %8.1f M interactions/s\n", n / scalar_s / 1e6);
   std::printf("  kernel xsimd (%d lanes, %s) %8.1f M interactions/s\n", static_cast<int>(lanes),
-              xsimd::default_arch::name(), n / simd_s / 1e6);
+              rs::kernels::kernel_arch(), n / simd_s / 1e6);
   std::printf("  xsimd vs OLAF-style: %.1fx (target >= 10x)   xsimd vs scalar reference: %.1fx\n",
               olaf_s / simd_s, scalar_s / simd_s);
   std::printf(

@@ -20,6 +20,7 @@
 
 #include "engine/config/config_loader.hpp"
 #include "engine/config/table_files.hpp"
+#include "kernels/simd_archs.hpp"
 #include "rotorsweep/version.hpp"
 #include "sweeps/runner/baseline_schema.hpp"
 #include "sweeps/runner/closed_loop_schema.hpp"
@@ -108,7 +109,7 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
   prov.started_utc = utc_now();
   prov.engine_version = kVersion;
   prov.git_revision = kGitRevision;
-  prov.libraries = std::string("oneTBB ") + TBB_runtime_version();
+  prov.libraries = std::string("oneTBB ") + TBB_runtime_version() + "; kernels " + kernels::kernel_arch();
   prov.plan_fingerprint = plan.fingerprint;
   // The spec text is in /provenance/config_toml; the base configuration every point started from,
   // fully resolved (every key), goes beside it.
