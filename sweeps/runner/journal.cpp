@@ -13,6 +13,7 @@
 
 #include "results_schema/cube.hpp"
 #include "results_schema/durable_files.hpp"
+#include "sweeps/runner/record_lock.hpp"
 
 namespace rs::runner {
 namespace {
@@ -72,24 +73,15 @@ std::optional<T> whole_number(const std::optional<std::string>& s) {
   return v;
 }
 
-flock whole_file(short type) {
-  flock fl{};
-  fl.l_type = type;
-  fl.l_whence = SEEK_SET;
-  fl.l_start = 0;
-  fl.l_len = 0;
-  return fl;
-}
-
 // Locks the journal for this process (see locked_by_another). Where the file system has no record
 // locks, CUBE.lock alone guards it.
 void lock_journal(int fd, const std::string& path) {
-  flock fl = whole_file(F_WRLCK);
+  flock fl = whole_file_lock(F_WRLCK);
   if (::fcntl(fd, F_SETLK, &fl) == 0) return;
   const int err = errno;
   if (err == EAGAIN || err == EACCES)
     throw std::invalid_argument("journal '" + path + "' is in use by another process");
-  if (err != ENOLCK && err != EOPNOTSUPP && err != ENOSYS)
+  if (!no_record_locks(err))
     throw std::runtime_error("cannot lock journal '" + path + "': " + std::strerror(err));
 }
 
@@ -144,7 +136,7 @@ Journal Journal::create(const std::string& path, const JournalHeader& header) {
 bool Journal::locked_by_another(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return false;
-  flock fl = whole_file(F_WRLCK);
+  flock fl = whole_file_lock(F_WRLCK);
   const bool held = ::fcntl(fd, F_GETLK, &fl) == 0 && fl.l_type != F_UNLCK;
   ::close(fd);
   return held;

@@ -10,6 +10,8 @@
 #include <ctime>
 #include <stdexcept>
 
+#include "sweeps/runner/record_lock.hpp"
+
 namespace rs::runner {
 namespace {
 
@@ -31,19 +33,6 @@ std::string read_text(int fd) {
   }
   while (!out.empty() && (out.back() == '\n' || out.back() == '\0')) out.pop_back();
   return out;
-}
-
-bool no_record_locks(int err) {
-  return err == ENOLCK || err == EOPNOTSUPP || err == ENOSYS;
-}
-
-flock whole_file(short type) {
-  flock fl{};
-  fl.l_type = type;
-  fl.l_whence = SEEK_SET;
-  fl.l_start = 0;
-  fl.l_len = 0;
-  return fl;
 }
 
 // The line a holder writes into the lock file.
@@ -81,7 +70,7 @@ OutputLock OutputLock::acquire(const std::string& cube, const std::string& cmdli
     const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (fd < 0)
       throw std::invalid_argument("cannot create lock file '" + path + "': " + std::strerror(errno));
-    flock fl = whole_file(F_WRLCK);
+    flock fl = whole_file_lock(F_WRLCK);
     if (::fcntl(fd, F_SETLK, &fl) != 0) {
       const int err = errno;
       if (err == EAGAIN || err == EACCES) {
@@ -147,7 +136,7 @@ std::string OutputLock::holder(const std::string& cube) {
   const std::string path = lock_path(cube);
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return {};
-  flock fl = whole_file(F_WRLCK);
+  flock fl = whole_file_lock(F_WRLCK);
   std::string who;
   if (::fcntl(fd, F_GETLK, &fl) == 0) {
     if (fl.l_type != F_UNLCK) {

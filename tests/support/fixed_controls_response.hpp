@@ -19,13 +19,9 @@ struct FixedControlsResponse {
   int actuator_states = 0;
 };
 
-inline FixedControlsResponse respond_at_fixed_controls(std::vector<std::string> sets) {
+// Plausible trimmed-looking controls at mu = 0.3 (inputs, not expected values).
+inline rs::dynamics::Controls mu30_controls() {
   constexpr double kDeg = std::numbers::pi / 180.0;
-  sets.insert(sets.begin(), {"flight.mu=0.3", "solver.steps_per_rev=72"});
-  const rs::CaseConfig cfg = rs::load_case_config("", sets);
-  const auto m = rs::dynamics::make_rotor_model(cfg);
-  auto inflow = rs::inflow::make_inflow(cfg.inflow.model);
-  rs::dynamics::PeriodicSolver solver(m, *inflow, cfg.solver.rtol, cfg.solver.atol);
   rs::dynamics::Controls c;
   c.theta0 = 8.5 * kDeg;
   c.theta1c = 0.1 * kDeg;
@@ -33,6 +29,16 @@ inline FixedControlsResponse respond_at_fixed_controls(std::vector<std::string> 
   c.alpha_R = 5.3 * kDeg;
   c.phi_R = 2.1 * kDeg;
   c.mu = 0.3;
+  return c;
+}
+
+inline FixedControlsResponse respond_at_fixed_controls(std::vector<std::string> sets) {
+  sets.insert(sets.begin(), {"flight.mu=0.3", "solver.steps_per_rev=72"});
+  const rs::CaseConfig cfg = rs::load_case_config("", sets);
+  const auto m = rs::dynamics::make_rotor_model(cfg);
+  auto inflow = rs::inflow::make_inflow(cfg.inflow.model);
+  rs::dynamics::PeriodicSolver solver(m, *inflow, cfg.solver.rtol, cfg.solver.atol);
+  const rs::dynamics::Controls c = mu30_controls();
   std::vector<double> y = solver.rest_state(c);
   rs::dynamics::PeriodicOptions po;
   po.samples_per_rev = cfg.solver.steps_per_rev;

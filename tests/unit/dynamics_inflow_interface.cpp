@@ -5,16 +5,15 @@
 
 #include <cmath>
 #include <memory>
-#include <numbers>
 #include <vector>
 
 #include "engine/config/config_loader.hpp"
 #include "engine/dynamics/periodic_response.hpp"
 #include "engine/inflow/inflow_model.hpp"
+#include "tests/support/fixed_controls_response.hpp"
 
 namespace {
 using namespace rs::inflow;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // A model's field with its azimuth rate taken by central difference, as the right-hand side did before
 // the interface had rates (the error of that rate: truncation ~ h^2 = 1e-12 relative, round-off
@@ -71,21 +70,10 @@ class RecordingInflow final : public InflowModel {
   std::unique_ptr<InflowModel> inner_;
 };
 
-rs::dynamics::Controls mu30_controls() {
-  rs::dynamics::Controls c;
-  c.theta0 = 8.5 * kDeg;
-  c.theta1c = 0.1 * kDeg;
-  c.theta1s = -4.5 * kDeg;
-  c.alpha_R = 5.3 * kDeg;
-  c.phi_R = 2.1 * kDeg;
-  c.mu = 0.3;
-  return c;
-}
-
 rs::dynamics::PeriodicResult respond(const rs::dynamics::RotorModel& m, InflowModel& inflow,
                                      rs::dynamics::LoadsMap* map = nullptr) {
   rs::dynamics::PeriodicSolver solver(m, inflow, 1e-7, 1e-9);
-  const auto c = mu30_controls();
+  const auto c = rs::test::mu30_controls();
   std::vector<double> y = solver.rest_state(c);
   rs::dynamics::PeriodicOptions po;
   po.tolerance = 1e-7;
