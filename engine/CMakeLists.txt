@@ -1,11 +1,12 @@
-# The physics of one case, one static library per module folder. No HDF5, no thread pools.
+# The physics of one case, one static library per module folder. No HDF5, no thread pools of its own
+# (the free wake splits its steps over the caller's oneTBB arena, isolated).
 # A module may use the modules listed before it and kernels/.
 set(RS_ENGINE_MODULES config structure aero actuators inflow hub trim control dynamics case)
 set(RS_DEPS_config tomlplusplus::tomlplusplus)
 set(RS_DEPS_structure Eigen3::Eigen)
 set(RS_DEPS_aero rs_config rs_kernels Eigen3::Eigen)
 set(RS_DEPS_actuators rs_config rs_kernels Eigen3::Eigen)
-set(RS_DEPS_inflow Eigen3::Eigen)
+set(RS_DEPS_inflow rs_config rs_kernels TBB::tbb Eigen3::Eigen)
 set(RS_DEPS_hub Eigen3::Eigen)
 set(RS_DEPS_trim Eigen3::Eigen)
 set(RS_DEPS_control Eigen3::Eigen)

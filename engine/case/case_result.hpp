@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/dynamics/periodic_response.hpp"
+#include "engine/inflow/free_wake.hpp"
 
 namespace rs {
 
@@ -38,6 +39,17 @@ struct CaseResult {
   double wall_time_s = 0.0;
   std::vector<double> frequencies_flap, frequencies_lag, frequencies_torsion;  // /rev
   dynamics::LoadsMap loads_map;                                                // filled on request
+  // Free wake (inflow.model = "free_wake"): its diagnostics at the end of the case, and on request
+  // (CaseOptions::wake) the tip-vortex geometry and the induced velocity at the wake steps.
+  bool free_wake = false;
+  inflow::WakeDiagnostics wake;
+  struct WakeSnapshot {
+    int J = 0, K = 0, M = 0, blades = 0;
+    std::vector<double> x, y, z;         // tip-vortex markers [j * (K + 1) + k], by R
+    std::vector<double> gamma, core;     // tip-vortex circulation per creation step (J), core per age (K + 1)
+    std::vector<double> stations;        // by R
+    std::vector<double> normal, ux, uy;  // induced velocity [j * M + i], by Omega R (normal positive down)
+  } wake_snapshot;
   // What a case started from this one needs (CaseOptions::start): the trim vector in radians as
   // solved, the trim Jacobian at the end of the solve (n x n, n = 6 propulsive, 3 wind-tunnel; empty
   // when the trim never got one) and the blade state at the end of the final revolution.

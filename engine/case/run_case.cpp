@@ -7,6 +7,7 @@
 
 #include "engine/actuators/afc_summary.hpp"
 #include "engine/case/trim_equations.hpp"
+#include "engine/dynamics/rotor_inflow.hpp"
 #include "engine/inflow/inflow_model.hpp"
 #include "engine/trim/trim_solver.hpp"
 
@@ -46,7 +47,7 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
     t[4] = cfg.flight.shaft_angle_deg * kDeg;
     t[5] = 0.0;
   }
-  auto inflow = inflow::make_inflow(cfg.inflow.model);
+  auto inflow = dynamics::make_rotor_inflow(m);
   {
     std::vector<double> start(static_cast<std::size_t>(inflow->state_size()));
     inflow->initial_state(cfg.flight.CW, start.data());
@@ -142,14 +143,55 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
       from->jacobian.allFinite())
     J0 = &from->jacobian;
   const bool hold = opt.hold_trim && from && from->trim_rad.allFinite();
+  // A free wake's geometry is held during every periodic solve and relaxed between trims (seed
+  // §4.2.3, as AVINOR couples its wake): trim at the current geometry, relax it once with the
+  // circulation of the trimmed response, trim again from there (the previous trim vector and
+  // Jacobian; usually one residual evaluation), until one relaxation moves the tip vortices by less
+  // than wake.tolerance. Held controls (an open-loop study) alternate one periodic solve and one
+  // relaxation the same way.
   trim::TrimResult tr;
+  std::string wake_failure;
+  Eigen::MatrixXd J_wake;
   try {
-    if (hold) {
-      tr.q = q0;
-      tr.converged = true;
-      if (J0) tr.jacobian = *J0;
-    } else {
-      tr = trim::solve_trim(prob, q0, to, J0);
+    for (;;) {
+      if (hold) {
+        tr.q = q0;
+        tr.converged = true;
+        if (J0) tr.jacobian = *J0;
+        if (inflow->has_geometry()) {
+          trimeq::TrimVector tv = t;
+          if (windtunnel)
+            tv.head<3>() = q0;
+          else
+            tv = q0;
+          if (!periodic(tv)) {
+            tr.converged = false;
+            tr.message = "no periodic response at the held controls";
+          }
+          y_best = y;
+        }
+      } else {
+        tr = trim::solve_trim(prob, q0, to, J0);
+      }
+      if (!inflow->has_geometry() || !tr.converged) break;
+      q0 = tr.q;
+      if (tr.jacobian.rows() == prob.n) {
+        J_wake = tr.jacobian;
+        J0 = &J_wake;
+      }
+      const double alpha = windtunnel ? t[4] : tr.q[4];
+      const inflow::GeometryStep g = inflow->relax_geometry({mu, alpha});
+      // Responses at the old geometry are no longer this rotor's.
+      evaluated.clear();
+      best_norm = INFINITY;
+      if (g.change < cfg.wake.tolerance) break;
+      if (g.iterations >= cfg.wake.max_iterations) {
+        wake_failure = "the free wake did not converge: its last relaxation moved the tip vortices by " +
+                       std::to_string(g.change) +
+                       " R (RMS) > wake.tolerance = " + std::to_string(cfg.wake.tolerance) + " after " +
+                       std::to_string(g.iterations) + " relaxations (wake.max_iterations)";
+        break;
+      }
     }
   } catch (const TimeLimit&) {
     res.reason = "exceeded its time limit of " + std::to_string(limit) + " s (solver.max_case_seconds)";
@@ -188,8 +230,10 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
     res.trim_residual = tr.residual;
     res.trim_residual_norm = tr.residual_norm;
   }
-  res.converged = tr.converged && last.converged;
-  if (!tr.converged)
+  res.converged = tr.converged && last.converged && wake_failure.empty();
+  if (!wake_failure.empty())
+    res.reason = wake_failure;
+  else if (!tr.converged)
     res.reason = "trim did not converge: " + tr.message + (failure.empty() ? "" : " (" + failure + ")");
   else if (!last.converged)
     res.reason = last.message;
@@ -219,6 +263,24 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
   res.cmu_avg = act.cmu_avg;
   res.mean_deflection = act.mean_deflection;
   res.rom_clamped_queries = solver.rhs().afc_clamped();
+  if (const auto* wake = dynamic_cast<const inflow::FreeWakeInflow*>(inflow.get())) {
+    res.free_wake = true;
+    res.wake = wake->diagnostics();
+    if (opt.wake) {
+      auto& w = res.wake_snapshot;
+      const inflow::WakeGrid& g = wake->grid();
+      w.J = g.J, w.K = g.K, w.M = g.M, w.blades = m.blades;
+      w.x.assign(wake->marker_x().begin(), wake->marker_x().end());
+      w.y.assign(wake->marker_y().begin(), wake->marker_y().end());
+      w.z.assign(wake->marker_z().begin(), wake->marker_z().end());
+      for (int c = 0; c < g.J; ++c) w.gamma.push_back(wake->tip_gamma(c));
+      for (int k = 0; k <= g.K; ++k) w.core.push_back(wake->tip_core(k));
+      w.stations.assign(wake->stations().begin(), wake->stations().end());
+      w.normal.assign(wake->normal().begin(), wake->normal().end());
+      w.ux.assign(wake->inplane_x().begin(), wake->inplane_x().end());
+      w.uy.assign(wake->inplane_y().begin(), wake->inplane_y().end());
+    }
+  }
   res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;
 }

@@ -9,7 +9,8 @@
 namespace rs {
 
 enum class TrimMode { propulsive, windtunnel };
-enum class InflowModel { uniform, linear };
+enum class InflowModel { uniform, linear, free_wake };
+enum class WakeCore { vatistas, scully };
 enum class IndicialSet { leishman_nguyen, jones };
 enum class ActuatorKind { none, afc, microflap };
 enum class ActuationSignal { square, harmonic };
@@ -74,6 +75,23 @@ struct FlightConfig {
 
 struct InflowConfig {
   InflowModel model = InflowModel::uniform;
+};
+
+// The free-vortex wake (seed 4.31-4.34; engine/inflow/free_wake.hpp). Used when inflow.model =
+// "free_wake". Core and growth defaults are estimates (physics-defaults.md, "Free wake").
+struct WakeConfig {
+  double azimuth_step_deg = 10.0;  // geometry and influence-coefficient step; 360 / it is a whole number
+  int turns = 4;                   // wake revolutions kept behind each blade
+  double near_wake_deg = 30.0;     // extent of the inboard trailed and shed sheet (K_NW steps)
+  WakeCore core = WakeCore::vatistas;
+  double core_radius_chords = 1.0;       // initial tip-vortex core radius r_c0 / c, E
+  double eddy_viscosity_factor = 50;     // delta of the Squire core growth, E
+  double kinematic_viscosity = 1.46e-5;  // m^2/s (ISA sea level), E
+  double sheet_core_chords = 1.0;        // core of the near-wake sheet, root and bound vortices / c, E
+  double relaxation = 0.25;              // omega of the geometry relaxation
+  double tolerance = 5e-3;           // RMS change of the tip-vortex markers over the disk per relaxation, / R
+  int max_iterations = 30;           // geometry relaxations (each followed by a periodic solve)
+  double dual_peak_threshold = 0.5;  // outboard negative peak / inboard peak above which: dual, E
 };
 
 struct FuselageConfig {
@@ -187,6 +205,7 @@ struct CaseConfig {
   AeroConfig aero;
   FlightConfig flight;
   InflowConfig inflow;
+  WakeConfig wake;
   FuselageConfig fuselage;
   TailRotorConfig tail_rotor;
   ActuatorConfig actuator;

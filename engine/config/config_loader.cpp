@@ -371,6 +371,23 @@ void validate(const CaseConfig& c) {
                                  " must exceed 2 (rotor.blades + 1) = " + std::to_string(2 * (nb + 1)) +
                                  " to resolve the (N_b + 1)/rev blade loads");
 
+  // The free wake: one blade's wake, phase-shifted by whole wake steps for the others (blade
+  // periodicity), sampled from the blade's own revolution record at whole samples.
+  if (c.inflow.model == InflowModel::free_wake) {
+    const double per_rev = 360.0 / c.wake.azimuth_step_deg;
+    const long J = std::lround(per_rev);
+    need(std::abs(per_rev - static_cast<double>(J)) < 1e-9,
+         "wake.azimuth_step_deg = " + num(c.wake.azimuth_step_deg) + " must divide 360 deg into whole steps");
+    if (std::abs(per_rev - static_cast<double>(J)) < 1e-9) {
+      need(J % nb == 0, "360 / wake.azimuth_step_deg = " + std::to_string(J) +
+                            " must be a multiple of rotor.blades = " + std::to_string(nb) +
+                            " (the other blades' wakes are whole-step phase shifts of the first)");
+      need(steps % J == 0, "solver.steps_per_rev = " + std::to_string(steps) +
+                               " must be a multiple of 360 / wake.azimuth_step_deg = " + std::to_string(J) +
+                               " (the wake samples the blade's circulation at whole steps)");
+    }
+  }
+
   // The actuated segment lies on the part of the blade that carries airloads.
   if (c.actuator.kind != ActuatorKind::none) {
     const double lo = c.actuator.segment_center - 0.5 * c.actuator.segment_length;

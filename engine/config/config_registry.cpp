@@ -11,7 +11,8 @@ namespace rs {
 namespace {
 
 constexpr std::array<std::string_view, 2> kTrimNames{"propulsive", "windtunnel"};
-constexpr std::array<std::string_view, 2> kInflowNames{"uniform", "linear"};
+constexpr std::array<std::string_view, 3> kInflowNames{"uniform", "linear", "free_wake"};
+constexpr std::array<std::string_view, 2> kWakeCoreNames{"vatistas", "scully"};
 constexpr std::array<std::string_view, 2> kIndicialNames{"leishman_nguyen", "jones"};
 constexpr std::array<std::string_view, 3> kActuatorNames{"none", "afc", "microflap"};
 constexpr std::array<std::string_view, 2> kSignalNames{"square", "harmonic"};
@@ -25,6 +26,8 @@ constexpr std::span<const std::string_view> enum_names() {
     return kTrimNames;
   } else if constexpr (std::is_same_v<E, InflowModel>) {
     return kInflowNames;
+  } else if constexpr (std::is_same_v<E, WakeCore>) {
+    return kWakeCoreNames;
   } else if constexpr (std::is_same_v<E, IndicialSet>) {
     return kIndicialNames;
   } else if constexpr (std::is_same_v<E, ActuatorKind>) {
@@ -174,12 +177,13 @@ KeyInfo choice(std::string_view name, std::string_view conf, std::string_view de
 #define RS_KEY(kind, group, member, ...) \
   kind<&CaseConfig::group, &decltype(CaseConfig::group)::member>(#group "." #member, __VA_ARGS__)
 
-constexpr std::array<TableInfo, 10> kTables{{
+constexpr std::array<TableInfo, 11> kTables{{
     {"rotor", "Main-rotor geometry and blade mass (through the Lock number)"},
     {"blade", "Blade structure: rotating frequency targets or stiffnesses, modes, quadrature"},
     {"aero", "Section aerodynamics: stations, drag polar, unsteady attached flow, ONERA dynamic stall"},
     {"flight", "Flight condition, trim and atmosphere"},
     {"inflow", "Rotor inflow model"},
+    {"wake", "Free-vortex wake (inflow.model = \"free_wake\"): resolution, vortex cores, relaxation"},
     {"fuselage", "Fuselage drag and the hub position relative to the c.g. (trim moments)"},
     {"tail_rotor", "Tail rotor (blade-element theory, uniform inflow) for propulsive trim"},
     {"actuator",
@@ -247,7 +251,20 @@ std::vector<KeyInfo> build_registry() {
       RS_KEY(real, flight, speed_of_sound, "m/s", {ex(100), in(500)}, "E", "Speed of sound (ISA sea level); default is an estimate"),
       RS_KEY(real, flight, gravity, "m/s^2", {ex(0), in(100)}, "", "Gravitational acceleration (standard gravity)"),
       // ---- [inflow] ------------------------------------------------------------------------------------
-      RS_KEY(choice, inflow, model, "", "Inflow model: uniform momentum inflow, or linear (fore-aft and lateral gradients on top of it)"),
+      RS_KEY(choice, inflow, model, "", "Inflow model: uniform momentum inflow, linear (fore-aft and lateral gradients on top of it), or free_wake (tip-vortex free wake with a near-wake sheet, seed 4.31-4.34; [wake])"),
+      // ---- [wake] --------------------------------------------------------------------------------------
+      RS_KEY(real, wake, azimuth_step_deg, "deg", {in(2), in(30)}, "", "Azimuth step of the wake geometry and its influence coefficients; 360 / it must be a whole multiple of rotor.blades and divide solver.steps_per_rev"),
+      RS_KEY(integer, wake, turns, "1", {in(1), in(20)}, "", "Wake revolutions kept behind each blade (far end truncated)"),
+      RS_KEY(real, wake, near_wake_deg, "deg", {in(0), in(180)}, "", "Wake age over which the inboard trailed and shed sheet is kept (seed 4.34, K_NW steps; rounded to whole steps, at least one)"),
+      RS_KEY(choice, wake, core, "E", "Vortex core: vatistas (n = 2) or scully (n = 1)"),
+      RS_KEY(real, wake, core_radius_chords, "1", {ex(0), in(5)}, "E", "Initial tip-vortex core radius r_c0 / c; default is an estimate"),
+      RS_KEY(real, wake, eddy_viscosity_factor, "1", {in(0), in(10000)}, "E", "Squire's eddy-viscosity factor delta of the core growth r_c^2 = r_c0^2 + 4 alpha delta nu t (alpha = 1.25643); default is an estimate"),
+      RS_KEY(real, wake, kinematic_viscosity, "m^2/s", {ex(0), in(1e-2)}, "E", "Kinematic viscosity of air nu in the core growth (ISA sea level); default is an estimate"),
+      RS_KEY(real, wake, sheet_core_chords, "1", {ex(0), in(10)}, "E", "Core radius / c of the near-wake sheet, the root vortex and the bound vortices (diffuse vorticity); default is an estimate"),
+      RS_KEY(real, wake, relaxation, "1", {ex(0), in(1)}, "", "Relaxation factor omega of the geometry: X <- X + omega (X_new - X)"),
+      RS_KEY(real, wake, tolerance, "R", {ex(0), in(1)}, "", "Geometry converged when the RMS change of the tip-vortex markers in one relaxation is below this"),
+      RS_KEY(integer, wake, max_iterations, "1", {in(1), in(500)}, "", "Geometry relaxations before the case fails (each followed by a periodic solve at the new geometry)"),
+      RS_KEY(real, wake, dual_peak_threshold, "1", {in(0), in(1)}, "E", "A negative outboard circulation peak larger than this fraction of the inboard peak selects the dual-peak model at that azimuth (seed Fig. 4.5); default is an estimate"),
       // ---- [fuselage] ----------------------------------------------------------------------------------
       RS_KEY(real, fuselage, drag_coefficient, "1", {in(0), in(1)}, "C", "Fuselage drag D_f = 1/2 rho V^2 C_df pi R^2 (seed C.13, with its 1/2): C_df"),
       RS_KEY(real, fuselage, x_cg, "R", {in(-5), in(5)}, "S/E", "Longitudinal hub-to-c.g. offset X_FC / R"),

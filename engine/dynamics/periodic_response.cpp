@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "engine/dynamics/blade_kinematics.hpp"
+
 namespace rs::dynamics {
 
 PeriodicSolver::PeriodicSolver(const RotorModel& model, inflow::InflowModel& inflow, double rtol, double atol)
@@ -56,8 +58,11 @@ PeriodicResult PeriodicSolver::solve(const Controls& controls, std::vector<doubl
   // The circulation the inflow model asks for, sampled with the root loads (Gamma = U b C_l, the
   // Kutta-Joukowski lift rho U Gamma of the section).
   const int na = m_.aero.n;
-  std::vector<double> circulation;
-  if (inflow_.needs_circulation()) circulation.assign(static_cast<std::size_t>(n) * na, 0.0);
+  std::vector<double> circulation, height;
+  if (inflow_.needs_circulation()) {
+    circulation.assign(static_cast<std::size_t>(n) * na, 0.0);
+    height.assign(static_cast<std::size_t>(n) * na, 0.0);
+  }
   std::vector<double> stations(na);
   for (int i = 0; i < na; ++i) stations[i] = m_.e + m_.aero.x[i];
 
@@ -97,6 +102,13 @@ PeriodicResult PeriodicSolver::solve(const Controls& controls, std::vector<doubl
         const SectionSnapshot& s = rhs_.snapshot();
         double* g = circulation.data() + static_cast<std::size_t>(k) * na;
         for (int i = 0; i < na; ++i) g[i] = s.u[i] * m_.semichord * s.cl[i];
+        // The deformed elastic axis the wake is released from (its height above the hub plane).
+        double* z = height.data() + static_cast<std::size_t>(k) * na;
+        for (int i = 0; i < na; ++i) {
+          ElasticAxisState<double> e;
+          elastic_axis_state(m_, m_.aero, i, y.data(), y.data() + nq, e);
+          z[i] = e.R[2];
+        }
       }
       if (map) {
         const SectionSnapshot& s = rhs_.snapshot();
@@ -129,7 +141,7 @@ PeriodicResult PeriodicSolver::solve(const Controls& controls, std::vector<doubl
     res.CT = (res.hub.mean[2] + m_.blades * m_.blade_weight() * std::cos(controls.alpha_R)) *
              m_.thrust_coefficient_scale();
     res.lambda_mean = inflow_.lambda_mean();
-    inflow_.state_from({res.CT, n, stations, circulation}, inflow_next.data());
+    inflow_.state_from({res.CT, n, stations, circulation, height}, inflow_next.data());
     hub::harmonic(wtip, 1, res.tip_flap_1c, res.tip_flap_1s);
 
     Eigen::Matrix<double, 19, 1> z;

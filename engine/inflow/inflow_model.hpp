@@ -38,6 +38,15 @@ struct RevolutionRecord {
   // Bound circulation Gamma / (Omega R^2) = U c C_l / 2, [sample * stations + station]; recorded only
   // when the model asks for it (needs_circulation), else empty.
   std::span<const double> circulation;
+  // Height of the deformed elastic axis above the hub plane (by R) at the same samples and stations,
+  // recorded with the circulation: the blade positions a wake is released from (the tip path).
+  std::span<const double> height;
+};
+
+// One relaxation of a model's own geometry (a free wake) between periodic solves.
+struct GeometryStep {
+  double change = 0.0;  // RMS change of the geometry's markers in this relaxation, by R
+  int iterations = 0;   // relaxations so far
 };
 
 // Caller-owned, station-major outputs of InflowModel::induced (each of length r.size()). The in-plane
@@ -72,13 +81,22 @@ class InflowModel {
   // Whether induced() writes in-plane components (uniform and linear: no; they are zero).
   virtual bool has_inplane() const { return false; }
 
+  // A model with a geometry of its own (a free wake) keeps it fixed during a periodic solve; the case
+  // relaxes it between solves (relax_geometry, from the state of the last update) until the change
+  // falls below its tolerance (engine/case/run_case.cpp says how this interleaves with the trim).
+  virtual bool has_geometry() const { return false; }
+  virtual GeometryStep relax_geometry(const FlightState& /*flight*/) { return {}; }
+
   // Total inflow mu tan(alpha_R) + lambda_i,mean (disk mean), and the disk (area-weighted) mean of the
   // induced part.
   virtual double lambda_mean() const = 0;
   virtual double lambda_induced_mean() const = 0;
 };
 
-// A model in its pre-update state (zero inflow) of the configured kind.
-std::unique_ptr<InflowModel> make_inflow(::rs::InflowModel kind);
+struct WakeSetup;
+
+// A model in its pre-update state (zero inflow) of the configured kind. The free wake needs its setup
+// (engine/inflow/wake_setup.hpp; std::invalid_argument without one).
+std::unique_ptr<InflowModel> make_inflow(::rs::InflowModel kind, const WakeSetup* wake = nullptr);
 
 }  // namespace rs::inflow

@@ -29,6 +29,7 @@ struct CaseArgs {
   std::vector<std::string> sets;
   bool json = false;
   std::string loads_map;
+  std::string wake, inflow_map;
 };
 
 constexpr const char* kHarmonicNames[12] = {"Fx4c", "Fx4s", "Fy4c", "Fy4s", "Fz4c", "Fz4s",
@@ -57,6 +58,49 @@ void write_loads_map(const std::string& path, const dynamics::LoadsMap& m) {
         os << buf;
       }
     if (!os) throw Exit(2, "cannot write loads map '" + path + "'");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+// The free wake's tip vortices (one row per marker) or its induced velocity at the blade stations at
+// the wake steps, written like the loads map (temporary file, then renamed).
+void write_wake_csv(const std::string& path, const CaseConfig& cfg, const CaseResult::WakeSnapshot& w,
+                    bool inflow) {
+  const std::string tmp = path + ".tmp";
+  const double R = cfg.rotor.radius, OR = cfg.rotor.omega * R;
+  const double step = 360.0 / w.J;
+  {
+    std::ofstream os(tmp);
+    if (!os) throw Exit(2, "cannot write '" + path + "'");
+    char buf[320];
+    if (!inflow) {
+      os << "# rotorsweep " << kVersion
+         << " free-wake tip vortex of the reference blade, hub frame (x aft, y "
+         << "starboard, z up along the shaft); the other blades' wakes are this one at psi + 360 b / N_b\n";
+      os << "psi_deg,age_deg,x_m,y_m,z_m,x_over_R,y_over_R,z_over_R,gamma_m2_s,core_radius_m\n";
+      for (int j = 0; j < w.J; ++j)
+        for (int k = 0; k <= w.K; ++k) {
+          const std::size_t o = static_cast<std::size_t>(j) * (w.K + 1) + k;
+          const int c = ((j - k) % w.J + w.J) % w.J;
+          std::snprintf(buf, sizeof buf, "%.4f,%.4f,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g\n", j * step,
+                        k * step, w.x[o] * R, w.y[o] * R, w.z[o] * R, w.x[o], w.y[o], w.z[o],
+                        w.gamma[c] * OR * R, w.core[k] * R);
+          os << buf;
+        }
+    } else {
+      os << "# rotorsweep " << kVersion
+         << " free-wake induced velocity at the blade stations at the wake steps "
+         << "(lambda_i positive down through the disk; in-plane along x aft and y starboard)\n";
+      os << "psi_deg,r_over_R,lambda_i,ux_i,uy_i,w_down_m_s\n";
+      for (int j = 0; j < w.J; ++j)
+        for (int i = 0; i < w.M; ++i) {
+          const std::size_t o = static_cast<std::size_t>(j) * w.M + i;
+          std::snprintf(buf, sizeof buf, "%.4f,%.6f,%.8g,%.8g,%.8g,%.8g\n", j * step, w.stations[i],
+                        w.normal[o], w.ux[o], w.uy[o], w.normal[o] * OR);
+          os << buf;
+        }
+    }
+    if (!os) throw Exit(2, "cannot write '" + path + "'");
   }
   std::filesystem::rename(tmp, path);
 }
@@ -190,8 +234,23 @@ void print_json(const CaseConfig& cfg, const CaseResult& r, const ClosedLoopResu
   j.value("CT", r.CT).value("CP", r.CP).value("thrust_n", r.thrust_n).value("torque_nm", r.torque_nm);
   j.value("power_kw", r.power_kw).value("tail_rotor_power_kw", r.tail_power_kw);
   j.begin_object("inflow");
-  j.value("model", cfg.inflow.model == InflowModel::uniform ? "uniform" : "linear");
+  j.value("model", cfg.inflow.model == InflowModel::uniform  ? "uniform"
+                   : cfg.inflow.model == InflowModel::linear ? "linear"
+                                                             : "free_wake");
   j.value("lambda_mean", r.lambda_mean);
+  if (r.free_wake) {
+    const double R = cfg.rotor.radius, OR2 = cfg.rotor.omega * R * R;
+    j.begin_object("wake");
+    j.value("geometry_iterations", r.wake.iterations).value("last_change_over_R", r.wake.last_change);
+    j.value("tolerance_over_R", cfg.wake.tolerance);
+    j.value("tip_gamma_min_m2_s", r.wake.tip_gamma_min * OR2)
+        .value("tip_gamma_max_m2_s", r.wake.tip_gamma_max * OR2);
+    j.value("dual_peak_steps", r.wake.dual_peak_steps);
+    j.value("miss_distance_m", r.wake.miss_distance * R).value("miss_distance_over_R", r.wake.miss_distance);
+    j.value("miss_psi_deg", r.wake.miss_psi * 180.0 / std::numbers::pi).value("miss_r_over_R", r.wake.miss_r);
+    j.value("segments", r.wake.segments);
+    j.end_object();
+  }
   j.end_object();
   if (r.actuated && cfg.actuator.kind == ActuatorKind::microflap) {
     const bool builtin = cfg.actuator.microflap_table.empty();
@@ -250,7 +309,9 @@ void print_control_text(const CaseConfig& cfg, const ClosedLoopResult& c) {
 void print_text(const CaseConfig& cfg, const CaseResult& r) {
   std::printf("rotorsweep case: mu = %.3f, C_W = %.4f, %s trim, %s inflow\n", cfg.flight.mu, cfg.flight.CW,
               cfg.flight.trim == TrimMode::propulsive ? "propulsive" : "wind-tunnel",
-              cfg.inflow.model == InflowModel::uniform ? "uniform" : "linear");
+              cfg.inflow.model == InflowModel::uniform  ? "uniform"
+              : cfg.inflow.model == InflowModel::linear ? "linear"
+                                                        : "free-wake");
   std::printf("%s\n", r.converged ? "converged" : ("NOT CONVERGED: " + r.reason).c_str());
   std::printf(
       "\ntrim (deg)      theta0 %.4f  theta1c %.4f  theta1s %.4f  theta0t %.4f  alpha_R %.4f  phi_R %.4f\n",
@@ -266,6 +327,15 @@ void print_text(const CaseConfig& cfg, const CaseResult& r) {
   std::printf("\nthrust %.1f N (C_T = %.6f), torque %.1f N m, power %.2f kW (tail rotor %.2f kW)\n",
               r.thrust_n, r.CT, r.torque_nm, r.power_kw, r.tail_power_kw);
   std::printf("mean inflow lambda = %.6f\n", r.lambda_mean);
+  if (r.free_wake)
+    std::printf(
+        "free wake: %d relaxations (last RMS change %.2e R), tip vortex %.4f..%.4f m^2/s, closest "
+        "miss %.3f m at psi %.0f deg r/R %.2f, %ld segments\n",
+        r.wake.iterations, r.wake.last_change,
+        r.wake.tip_gamma_min * cfg.rotor.omega * cfg.rotor.radius * cfg.rotor.radius,
+        r.wake.tip_gamma_max * cfg.rotor.omega * cfg.rotor.radius * cfg.rotor.radius,
+        r.wake.miss_distance * cfg.rotor.radius, r.wake.miss_psi * 180.0 / std::numbers::pi, r.wake.miss_r,
+        r.wake.segments);
   if (r.actuated && cfg.actuator.kind == ActuatorKind::microflap)
     std::printf("microflap: mean deflection %.4f c (actuation power not modelled)\n", r.mean_deflection);
   else if (r.actuated)
@@ -322,12 +392,21 @@ void register_case_command(CLI::App& app) {
   sub->add_flag("--json", args->json, "print the result as JSON (layout in README.md)");
   sub->add_option("--loads-map", args->loads_map,
                   "write alpha_eff, M^2 C_n, M^2 C_m over azimuth x station (CSV)");
+  sub->add_option("--wake", args->wake,
+                  "free wake: write the tip-vortex geometry (CSV; scripts/plot_wake.py)");
+  sub->add_option("--inflow-map", args->inflow_map,
+                  "free wake: write the induced velocity at the stations over azimuth (CSV)");
   sub->callback([args] {
     const CaseConfig cfg = load_case_config(args->file, args->sets);
     check_table_files(cfg, [&](std::string_view key) { return where_set(key, args->file, args->sets); });
     CaseOptions opt;
     opt.loads_map = !args->loads_map.empty();
     if (opt.loads_map) check_output_file(args->loads_map, "--loads-map");
+    opt.wake = !args->wake.empty() || !args->inflow_map.empty();
+    if (opt.wake && cfg.inflow.model != InflowModel::free_wake)
+      throw Exit(2, "--wake and --inflow-map need inflow.model = \"free_wake\"");
+    if (!args->wake.empty()) check_output_file(args->wake, "--wake");
+    if (!args->inflow_map.empty()) check_output_file(args->inflow_map, "--inflow-map");
     CaseResult r;
     std::optional<ClosedLoopResult> cl;
     try {
@@ -343,6 +422,10 @@ void register_case_command(CLI::App& app) {
     }
     // Everything that can fail is done before anything is printed.
     if (opt.loads_map && r.converged) write_loads_map(args->loads_map, r.loads_map);
+    // The wake is written even when it did not converge: that is when a person wants to look at it.
+    if (!args->wake.empty() && r.wake_snapshot.J > 0) write_wake_csv(args->wake, cfg, r.wake_snapshot, false);
+    if (!args->inflow_map.empty() && r.wake_snapshot.J > 0)
+      write_wake_csv(args->inflow_map, cfg, r.wake_snapshot, true);
     if (args->json) {
       print_json(cfg, r, cl ? &*cl : nullptr);
     } else {

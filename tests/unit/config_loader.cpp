@@ -36,6 +36,10 @@ namespace {
   X(flight, mu) X(flight, CW) X(flight, trim) X(flight, shaft_angle_deg) X(flight, density)              \
   X(flight, speed_of_sound) X(flight, gravity)                                                           \
   X(inflow, model)                                                                                       \
+  X(wake, azimuth_step_deg) X(wake, turns) X(wake, near_wake_deg) X(wake, core)                          \
+  X(wake, core_radius_chords) X(wake, eddy_viscosity_factor) X(wake, kinematic_viscosity)                \
+  X(wake, sheet_core_chords) X(wake, relaxation) X(wake, tolerance) X(wake, max_iterations)              \
+  X(wake, dual_peak_threshold)                                                                           \
   X(fuselage, drag_coefficient) X(fuselage, x_cg) X(fuselage, z_cg) X(fuselage, x_ac)                    \
   X(fuselage, z_ac)                                                                                      \
   X(tail_rotor, radius) X(tail_rotor, blades) X(tail_rotor, chord) X(tail_rotor, omega)                  \
@@ -108,6 +112,9 @@ TrimMode perturb(TrimMode) {
 }
 InflowModel perturb(InflowModel) {
   return InflowModel::linear;
+}
+WakeCore perturb(WakeCore) {
+  return WakeCore::scully;
 }
 IndicialSet perturb(IndicialSet) {
   return IndicialSet::jones;
@@ -304,10 +311,11 @@ TEST(ConfigLoader, EnumValuesAreValidated) {
   EXPECT_EQ(error_of([] { load_case_config("", {"flight.trim=windtunel"}); }),
             "--set flight.trim=windtunel: flight.trim = \"windtunel\" is not allowed: must be one of "
             "\"propulsive\", \"windtunnel\" (did you mean \"windtunnel\"?)");
-  const auto path = write_file("enum.toml", "[inflow]\nmodel = \"free_wake\"\n");
-  EXPECT_EQ(
-      error_of([&] { load_case_config(path, {}); }),
-      path + ":2:9: inflow.model = \"free_wake\" is not allowed: must be one of \"uniform\", \"linear\"");
+  const auto path = write_file("enum.toml", "[inflow]\nmodel = \"vortex_lattice\"\n");
+  EXPECT_EQ(error_of([&] { load_case_config(path, {}); }),
+            path +
+                ":2:9: inflow.model = \"vortex_lattice\" is not allowed: must be one of \"uniform\", "
+                "\"linear\", \"free_wake\"");
   EXPECT_NE(error_of([] { load_case_config("", {"aero.indicial=3"}); }).find("is not allowed"),
             std::string::npos);
   const auto num = write_file("enum2.toml", "[aero]\nindicial = 3\n");
@@ -335,6 +343,22 @@ TEST(ConfigLoader, CrossFieldChecksNameEveryKeyInvolved) {
               load_case_config("", {"rotor.chord=5", "rotor.radius=4"});
             }).find("rotor.chord = 5.0 must be smaller than rotor.radius = 4.0"),
             std::string::npos);
+  // The free wake's grid: whole steps per revolution, a multiple of the blades, sampled from the
+  // blade's revolution at whole samples.
+  EXPECT_NE(error_of([] {
+              load_case_config("", {"inflow.model=free_wake", "wake.azimuth_step_deg=7"});
+            }).find("wake.azimuth_step_deg = 7.0 must divide 360 deg into whole steps"),
+            std::string::npos);
+  EXPECT_NE(error_of([] {
+              load_case_config("", {"inflow.model=free_wake", "wake.azimuth_step_deg=24"});
+            }).find("360 / wake.azimuth_step_deg = 15 must be a multiple of rotor.blades = 4"),
+            std::string::npos);
+  EXPECT_NE(error_of([] {
+              load_case_config("", {"inflow.model=free_wake", "wake.azimuth_step_deg=4"});
+            }).find("solver.steps_per_rev = 72 must be a multiple of 360 / wake.azimuth_step_deg = 90"),
+            std::string::npos);
+  EXPECT_EQ(load_case_config("", {"inflow.model=free_wake", "wake.azimuth_step_deg=5"}).wake.azimuth_step_deg,
+            5.0);
   // An intermediate state may be inconsistent: only the end result is validated.
   EXPECT_EQ(load_case_config("", {"rotor.blades=5", "solver.steps_per_rev=80"}).rotor.blades, 5);
   CaseConfig bad;

@@ -18,7 +18,7 @@ TEST(ConfigRegistry, NamesAreUniqueDottedAndInKnownTables) {
   std::set<std::string_view> tables;
   for (const auto& t : config_tables()) tables.insert(t.name);
   EXPECT_EQ(tables.size(),
-            10u);  // rotor blade aero flight inflow fuselage tail_rotor actuator control solver
+            11u);  // rotor blade aero flight inflow wake fuselage tail_rotor actuator control solver
   for (const auto& k : config_keys()) {
     EXPECT_TRUE(names.insert(k.name).second) << "duplicate key " << k.name;
     EXPECT_EQ(std::count(k.name.begin(), k.name.end(), '.'), 1) << k.name;

@@ -1,0 +1,398 @@
+#include "engine/inflow/free_wake.hpp"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "engine/inflow/momentum.hpp"
+#include "engine/inflow/update_checks.hpp"
+#include "engine/inflow/wake_lattice.hpp"
+
+namespace rs::inflow {
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kLambOseen = 1.25643;  // alpha of the Lamb-Oseen / Squire core growth
+
+kernels::VortexCore kernel_core(WakeCore c) {
+  return c == WakeCore::scully ? kernels::VortexCore::scully : kernels::VortexCore::vatistas;
+}
+
+// Linear interpolation (extrapolation at the ends) of station values f at radius x.
+double at_radius(std::span<const double> r, const double* f, double x) {
+  const std::size_t n = r.size();
+  std::size_t i = 1;
+  while (i + 1 < n && r[i] < x) ++i;
+  const double t = (x - r[i - 1]) / (r[i] - r[i - 1]);
+  return f[i - 1] + t * (f[i] - f[i - 1]);
+}
+
+template <class F>
+void for_each_step(int J, F&& f) {
+  tbb::this_task_arena::isolate([&] { tbb::parallel_for(0, J, [&](int j) { f(j); }); });
+}
+
+}  // namespace
+
+WakeGrid wake_grid(const WakeSetup& s) {
+  WakeGrid g;
+  g.J = static_cast<int>(std::lround(360.0 / s.wake.azimuth_step_deg));
+  g.K = g.J * s.wake.turns;
+  g.K_near =
+      std::clamp(static_cast<int>(std::lround(s.wake.near_wake_deg / s.wake.azimuth_step_deg)), 1, g.K - 1);
+  g.M = static_cast<int>(s.stations.size());
+  g.step = kTwoPi / g.J;
+  return g;
+}
+
+FreeWakeInflow::FreeWakeInflow(WakeSetup setup) : setup_(std::move(setup)), grid_(wake_grid(setup_)) {
+  const int J = grid_.J, K = grid_.K, M = grid_.M;
+  if (M < 2 || setup_.station_weights.size() != setup_.stations.size() || J % setup_.blades != 0 || K < 2)
+    throw std::invalid_argument(
+        "free wake: needs >= 2 stations with weights and 360 / step a multiple of the blades");
+  const auto& r = setup_.stations;
+  edges_.resize(M + 1);
+  edges_[0] = setup_.root_cutout;
+  for (int i = 1; i < M; ++i) edges_[i] = 0.5 * (r[i - 1] + r[i]);
+  edges_[M] = 1.0;
+  state_.assign(2 * J * M, 0.0);
+  structure_.resize(J);
+  node_height_.assign(static_cast<std::size_t>(J) * (M + 1), 0.0);
+  const std::size_t nm = static_cast<std::size_t>(J) * (K + 1);
+  mx_.assign(nm, 0.0), my_.assign(nm, 0.0), mz_.assign(nm, 0.0);
+  // Squire's growth r_c^2 = r_c0^2 + 4 alpha delta nu t, t = age / Omega, at the middle of each segment.
+  const double rc0 = setup_.wake.core_radius_chords * setup_.chord;
+  tip_core_.resize(K);
+  for (int k = 0; k < K; ++k)
+    tip_core_[k] = std::sqrt(rc0 * rc0 + 4.0 * kLambOseen * setup_.wake.eddy_viscosity_factor *
+                                             setup_.viscosity * (k + 0.5) * grid_.step);
+  const std::size_t nc = static_cast<std::size_t>(J) * M;
+  cn_.assign(nc * nc, 0.0), cx_.assign(nc * nc, 0.0), cy_.assign(nc * nc, 0.0);
+  qn_.assign(nc, 0.0), qx_.assign(nc, 0.0), qy_.assign(nc, 0.0);
+}
+
+void FreeWakeInflow::initial_state(double CW, double* state) const {
+  // Uniform circulation carrying the weight: C_T = N_b / pi int Gamma r dr (Kutta-Joukowski).
+  const int J = grid_.J, M = grid_.M;
+  double rdr = 0.0;
+  for (int i = 0; i < M; ++i) rdr += setup_.stations[i] * setup_.station_weights[i];
+  const double g0 = std::numbers::pi * CW / (setup_.blades * rdr);
+  for (int j = 0; j < J; ++j)
+    for (int i = 0; i < M; ++i) {
+      state[j * M + i] = g0;
+      state[J * M + j * M + i] = setup_.stations[i] * std::sin(setup_.precone);
+    }
+}
+
+void FreeWakeInflow::state_from(const RevolutionRecord& rec, double* state) const {
+  const int J = grid_.J, M = grid_.M;
+  if (rec.samples % J != 0 || rec.circulation.size() != static_cast<std::size_t>(rec.samples) * M ||
+      rec.height.size() != rec.circulation.size())
+    throw std::invalid_argument(
+        "free wake: the revolution record does not match the wake's steps and stations");
+  const int stride = rec.samples / J;
+  for (int j = 0; j < J; ++j)
+    for (int i = 0; i < M; ++i) {
+      const std::size_t o = static_cast<std::size_t>(j * stride) * M + i;
+      state[j * M + i] = rec.circulation[o];
+      state[J * M + j * M + i] = rec.height[o];
+    }
+}
+
+void FreeWakeInflow::set_flight(const FlightState& f) {
+  check_update(f, 0.0);
+  vx_ = f.mu;
+  vy_ = 0.0;
+  lambda_free_ = f.mu * std::tan(f.alpha_R);
+  vz_ = -lambda_free_;
+}
+
+void FreeWakeInflow::update(const FlightState& flight, const double* state) {
+  for (int n = 0; n < state_size(); ++n)
+    if (!std::isfinite(state[n]))
+      throw std::invalid_argument("free wake update: non-finite circulation or height");
+  set_flight(flight);
+  std::copy(state, state + state_size(), state_.begin());
+  if (!built_) {
+    rebuild_structure();
+    initial_geometry();
+    rebuild_influence();
+    built_ = true;
+  }
+  apply_influence();
+}
+
+void FreeWakeInflow::rebuild_structure() {
+  const int J = grid_.J, M = grid_.M;
+  const std::span<const double> r = setup_.stations;
+  for (int c = 0; c < J; ++c) {
+    trail_structure(edges_, std::span<const double>(state_).subspan(c * M, M),
+                    setup_.wake.dual_peak_threshold, structure_[c]);
+    const double* z = state_.data() + J * M + c * M;
+    for (int m = 0; m <= M; ++m)
+      node_height_[static_cast<std::size_t>(c) * (M + 1) + m] = at_radius(r, z, structure_[c].node[m]);
+  }
+  // The tip vortex is released where its circulation is centred (4.33: no distortion at age 0).
+  for (int j = 0; j < J; ++j) {
+    const double rho = structure_[j].node[M], psi = j * grid_.step;
+    const std::size_t o = static_cast<std::size_t>(j) * (grid_.K + 1);
+    mx_[o] = rho * std::cos(psi);
+    my_[o] = rho * std::sin(psi);
+    mz_[o] = node_height_[static_cast<std::size_t>(j) * (M + 1) + M];
+  }
+}
+
+void FreeWakeInflow::initial_geometry() {
+  // Undistorted wake (4.31 with D = 0) descending at the momentum inflow of the circulation's thrust.
+  const int J = grid_.J, K = grid_.K, M = grid_.M;
+  double CT = 0.0;
+  for (int j = 0; j < J; ++j)
+    for (int i = 0; i < M; ++i) CT += state_[j * M + i] * setup_.stations[i] * setup_.station_weights[i];
+  CT *= setup_.blades / (std::numbers::pi * J);
+  lambda_i_mean_ = solve_momentum_inflow(vx_, lambda_free_, CT).lambda_induced;
+  descent_ = std::max(0.0, lambda_i_mean_);
+  for (int j = 0; j < J; ++j)
+    for (int k = 1; k <= K; ++k) {
+      const int c = ((j - k) % J + J) % J;
+      const std::size_t o0 = static_cast<std::size_t>(c) * (K + 1),
+                        o = static_cast<std::size_t>(j) * (K + 1) + k;
+      const double age = k * grid_.step;
+      mx_[o] = mx_[o0] + vx_ * age;
+      my_[o] = my_[o0] + vy_ * age;
+      mz_[o] = mz_[o0] + (vz_ - descent_) * age;
+    }
+}
+
+void FreeWakeInflow::rebuild_influence() {
+  const int J = grid_.J, M = grid_.M;
+  const std::size_t nc = static_cast<std::size_t>(J) * M;
+  const WakeShape shape{&grid_,
+                        setup_.blades,
+                        structure_,
+                        node_height_,
+                        mx_,
+                        my_,
+                        mz_,
+                        vx_,
+                        vy_,
+                        vz_,
+                        descent_,
+                        tip_core_,
+                        setup_.wake.sheet_core_chords * setup_.chord};
+  const kernels::VortexCore core = kernel_core(setup_.wake.core);
+  for_each_step(J, [&](int j) {
+    WakeLattice lattice;
+    lattice.build(shape, j, true);
+    const std::size_t S = lattice.size();
+    std::vector<double> px(M), py(M), pz(M), cx(M * S), cy(M * S), cz(M * S);
+    const double psi = j * grid_.step;
+    for (int i = 0; i < M; ++i) {
+      px[i] = setup_.stations[i] * std::cos(psi);
+      py[i] = setup_.stations[i] * std::sin(psi);
+      pz[i] = state_[J * M + j * M + i];
+    }
+    kernels::influence_coefficients_simd(core, lattice.segments(),
+                                         {static_cast<std::size_t>(M), px.data(), py.data(), pz.data()},
+                                         cx.data(), cy.data(), cz.data());
+    for (int i = 0; i < M; ++i) {
+      const std::size_t row = (static_cast<std::size_t>(j) * M + i) * nc;
+      std::fill_n(cn_.begin() + row, nc, 0.0);
+      std::fill_n(cx_.begin() + row, nc, 0.0);
+      std::fill_n(cy_.begin() + row, nc, 0.0);
+      for (std::size_t s = 0; s < S; ++s) {
+        const std::size_t o = i * S + s;
+        for (int t = 0; t < 2; ++t) {
+          const int sg = lattice.signs(s)[t];
+          if (sg == 0) continue;
+          const std::size_t col = row + lattice.columns(s)[t];
+          cn_[col] -= sg * cz[o];  // lambda_i is positive down
+          cx_[col] += sg * cx[o];
+          cy_[col] += sg * cy[o];
+        }
+      }
+    }
+  });
+}
+
+void FreeWakeInflow::apply_influence() {
+  const int J = grid_.J, M = grid_.M;
+  const Eigen::Index nc = static_cast<Eigen::Index>(J) * M;
+  using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const Eigen::Map<const Eigen::VectorXd> g(state_.data(), nc);
+  Eigen::Map<Eigen::VectorXd>(qn_.data(), nc).noalias() = Eigen::Map<const Mat>(cn_.data(), nc, nc) * g;
+  Eigen::Map<Eigen::VectorXd>(qx_.data(), nc).noalias() = Eigen::Map<const Mat>(cx_.data(), nc, nc) * g;
+  Eigen::Map<Eigen::VectorXd>(qy_.data(), nc).noalias() = Eigen::Map<const Mat>(cy_.data(), nc, nc) * g;
+  // Area-weighted mean over the lifting part of the disk.
+  double num = 0.0, den = 0.0;
+  for (int j = 0; j < J; ++j)
+    for (int i = 0; i < M; ++i) {
+      const double a = setup_.stations[i] * setup_.station_weights[i];
+      num += a * qn_[j * M + i];
+      den += a;
+    }
+  lambda_i_mean_ = num / den;
+}
+
+GeometryStep FreeWakeInflow::relax_geometry(const FlightState& flight) {
+  if (!built_) throw std::logic_error("free wake: relax_geometry before the first update");
+  set_flight(flight);
+  rebuild_structure();
+  descent_ = std::max(0.0, lambda_i_mean_);
+  const int J = grid_.J, K = grid_.K;
+  const std::size_t nm = static_cast<std::size_t>(J) * (K + 1);
+  std::vector<double> ux(nm), uy(nm), uz(nm);
+  const WakeShape shape{&grid_,
+                        setup_.blades,
+                        structure_,
+                        node_height_,
+                        mx_,
+                        my_,
+                        mz_,
+                        vx_,
+                        vy_,
+                        vz_,
+                        descent_,
+                        tip_core_,
+                        setup_.wake.sheet_core_chords * setup_.chord};
+  const kernels::VortexCore core = kernel_core(setup_.wake.core);
+  for_each_step(J, [&](int j) {
+    WakeLattice lattice;
+    lattice.build(shape, j, false);
+    lattice.strengths(std::span<const double>(state_).first(static_cast<std::size_t>(J) * grid_.M));
+    const std::size_t o = static_cast<std::size_t>(j) * (K + 1);
+    std::fill_n(ux.begin() + o, K + 1, vx_);
+    std::fill_n(uy.begin() + o, K + 1, vy_);
+    std::fill_n(uz.begin() + o, K + 1, vz_);
+    kernels::induced_velocity_simd(
+        core, lattice.segments(),
+        {static_cast<std::size_t>(K + 1), mx_.data() + o, my_.data() + o, mz_.data() + o},
+        {ux.data() + o, uy.data() + o, uz.data() + o});
+  });
+  // March in age (Bagai & Leishman's five-point central difference, dX/dpsi + dX/dphi = V at the cell
+  // centre): X(j, k) = X(j - 1, k - 1) + h (V(j, k) + V(j - 1, k) + V(j, k - 1) + V(j - 1, k - 1)) / 4.
+  std::vector<double> nx(nm), ny(nm), nz(nm);
+  const double h = grid_.step;
+  for (int j = 0; j < J; ++j) {
+    const std::size_t o = static_cast<std::size_t>(j) * (K + 1);
+    nx[o] = mx_[o], ny[o] = my_[o], nz[o] = mz_[o];
+  }
+  for (int k = 1; k <= K; ++k)
+    for (int j = 0; j < J; ++j) {
+      const std::size_t a = static_cast<std::size_t>(j) * (K + 1) + k;
+      const std::size_t b = static_cast<std::size_t>((j + J - 1) % J) * (K + 1) + k;
+      nx[a] = nx[b - 1] + 0.25 * h * (ux[a] + ux[b] + ux[a - 1] + ux[b - 1]);
+      ny[a] = ny[b - 1] + 0.25 * h * (uy[a] + uy[b] + uy[a - 1] + uy[b - 1]);
+      nz[a] = nz[b - 1] + 0.25 * h * (uz[a] + uz[b] + uz[a - 1] + uz[b - 1]);
+    }
+  // The convergence measure covers the markers of the first wake revolution that are over the disk
+  // (within 1.25 R of the shaft): the part of the wake that passes the blades. The older far wake
+  // downstream keeps rolling up without a fixed point in forward flight and hardly reaches the disk.
+  double sum = 0.0;
+  long counted = 0;
+  const int k_conv = std::min(K, J);
+  const double w = setup_.wake.relaxation;
+  for (int j = 0; j < J; ++j)
+    for (int k = 1; k <= K; ++k) {
+      const std::size_t n = static_cast<std::size_t>(j) * (K + 1) + k;
+      const double dx = nx[n] - mx_[n], dy = ny[n] - my_[n], dz = nz[n] - mz_[n];
+      if (k <= k_conv && mx_[n] * mx_[n] + my_[n] * my_[n] <= 1.5625) {
+        sum += dx * dx + dy * dy + dz * dz;
+        ++counted;
+      }
+      mx_[n] += w * dx, my_[n] += w * dy, mz_[n] += w * dz;
+    }
+  last_change_ = counted ? std::sqrt(sum / static_cast<double>(counted)) : 0.0;
+  ++iterations_;
+  rebuild_influence();
+  apply_influence();
+  return {last_change_, iterations_};
+}
+
+void FreeWakeInflow::induced(double psi, std::span<const double> r, const InducedVelocity& out) const {
+  // Periodic cubic Hermite (Catmull-Rom) through the wake steps: C1 in psi, with its exact rate.
+  const int J = grid_.J, M = grid_.M;
+  const double h = grid_.step;
+  double x = psi / h;
+  x -= J * std::floor(x / J);
+  int j1 = static_cast<int>(x);
+  if (j1 >= J) j1 = J - 1;
+  const double t = x - j1;
+  const int j0 = (j1 + J - 1) % J, j2 = (j1 + 1) % J, j3 = (j1 + 2) % J;
+  const double t2 = t * t, t3 = t2 * t;
+  const double w0 = -0.5 * t3 + t2 - 0.5 * t, w1 = 1.5 * t3 - 2.5 * t2 + 1.0;
+  const double w2 = -1.5 * t3 + 2.0 * t2 + 0.5 * t, w3 = 0.5 * t3 - 0.5 * t2;
+  const double d0 = (-1.5 * t2 + 2.0 * t - 0.5) / h, d1 = (4.5 * t2 - 5.0 * t) / h;
+  const double d2 = (-4.5 * t2 + 4.0 * t + 0.5) / h, d3 = (1.5 * t2 - t) / h;
+  const std::size_t n = std::min<std::size_t>(r.size(), M);
+  auto eval = [&](const std::vector<double>& q, double* v, double* dv) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double a = q[j0 * M + i], b = q[j1 * M + i], c = q[j2 * M + i], d = q[j3 * M + i];
+      v[i] = w0 * a + w1 * b + w2 * c + w3 * d;
+      dv[i] = d0 * a + d1 * b + d2 * c + d3 * d;
+    }
+  };
+  eval(qn_, out.normal, out.normal_rate);
+  eval(qx_, out.x, out.x_rate);
+  eval(qy_, out.y, out.y_rate);
+}
+
+double FreeWakeInflow::tip_gamma(int c) const {
+  const int M = grid_.M;
+  return state_[c * M + structure_[c].src[M - 1]];
+}
+
+WakeDiagnostics FreeWakeInflow::diagnostics() const {
+  WakeDiagnostics d;
+  const int J = grid_.J, K = grid_.K, M = grid_.M, nb = setup_.blades;
+  d.iterations = iterations_;
+  d.last_change = last_change_;
+  d.tip_gamma_min = INFINITY, d.tip_gamma_max = -INFINITY;
+  for (int c = 0; c < J; ++c) {
+    d.tip_gamma_min = std::min(d.tip_gamma_min, tip_gamma(c));
+    d.tip_gamma_max = std::max(d.tip_gamma_max, tip_gamma(c));
+    d.dual_peak_steps += structure_[c].dual;
+  }
+  // Closest tip-vortex marker to the reference blade's lifting line, over every step, excluding the
+  // blade's own vortex younger than one blade passage.
+  d.miss_distance = INFINITY;
+  const std::span<const double> r = setup_.stations;
+  for (int j = 0; j < J; ++j) {
+    const double psi = j * grid_.step, c = std::cos(psi), s = std::sin(psi);
+    const double* z = state_.data() + J * M + j * M;
+    for (int b = 0; b < nb; ++b) {
+      const int jb = (j + b * (J / nb)) % J;
+      for (int k = b == 0 ? J / nb : 1; k <= K; ++k) {
+        const std::size_t o = static_cast<std::size_t>(jb) * (K + 1) + k;
+        const double along = mx_[o] * c + my_[o] * s, side = -mx_[o] * s + my_[o] * c;
+        if (along < setup_.root_cutout || along > 1.0) continue;
+        const double dz = mz_[o] - at_radius(r, z, along);
+        const double dist = std::sqrt(side * side + dz * dz);
+        if (dist < d.miss_distance) d.miss_distance = dist, d.miss_psi = psi, d.miss_r = along;
+      }
+    }
+  }
+  WakeLattice lattice;
+  const WakeShape shape{&grid_,
+                        nb,
+                        structure_,
+                        node_height_,
+                        mx_,
+                        my_,
+                        mz_,
+                        vx_,
+                        vy_,
+                        vz_,
+                        descent_,
+                        tip_core_,
+                        setup_.wake.sheet_core_chords * setup_.chord};
+  lattice.build(shape, 0, false);
+  d.segments = static_cast<long>(lattice.size());
+  return d;
+}
+
+}  // namespace rs::inflow

@@ -1,0 +1,95 @@
+#pragma once
+// Free-vortex wake inflow (seed §4.2.3, 4.31-4.34; CAMRAD/JA's wake analysis with Scully's free tip
+// vortices, here relaxed in the manner of Bagai & Leishman).
+//
+// State (what the inflow is built from, mixed by the periodic solve): the bound circulation
+// Gamma(psi_j, r_i) and the elastic axis height z(psi_j, r_i) of the reference blade at the J wake
+// steps. Geometry: the reference blade's tip-vortex markers X(psi_j, phi_k), periodic in psi,
+// phase-shifted for the other blades (wake_lattice.hpp), held fixed during a periodic solve.
+//  - update(): the induced velocity at the stations at every wake step is a matrix-vector product
+//    q = C Gamma with the influence coefficients of the current geometry (4.34); between steps it is
+//    interpolated in azimuth (periodic cubic Hermite, exact rate).
+//  - relax_geometry(): one relaxation of the tip vortices for the circulation of the last update.
+//    The marker velocities (free stream + every segment of every blade's wake, bound vortices
+//    included) are integrated in wake age with the five-point central difference of Bagai & Leishman
+//    (the age and azimuth derivatives averaged over a cell), X(j, 0) at the release point (4.33), and
+//    relaxed: X <- X + omega (X_new - X). Then the structure of the trailed circulation (single or
+//    dual peak, release radii) and C are rebuilt.
+// The marker velocities and C are computed per wake step in parallel (oneTBB, isolated: a case in a
+// sweep does not take other cases' work); each step writes only its own rows, so the result is the
+// same for any thread count.
+#include <vector>
+
+#include "engine/inflow/inflow_model.hpp"
+#include "engine/inflow/wake_setup.hpp"
+#include "engine/inflow/wake_structure.hpp"
+
+namespace rs::inflow {
+
+struct WakeDiagnostics {
+  int iterations = 0;                           // geometry relaxations
+  double last_change = 0.0;                     // RMS marker change of the last one, by R
+  double tip_gamma_min = 0, tip_gamma_max = 0;  // tip-vortex circulation over azimuth, by Omega R^2
+  int dual_peak_steps = 0;                      // wake steps where the dual-peak model applies
+  double miss_distance = 0;         // closest approach of a tip vortex to the reference blade, by R
+  double miss_psi = 0, miss_r = 0;  // where: blade azimuth (rad) and station radius (by R)
+  long segments = 0;                // vortex segments of all blades at one step
+};
+
+class FreeWakeInflow final : public InflowModel {
+ public:
+  explicit FreeWakeInflow(WakeSetup setup);
+
+  int state_size() const override { return 2 * grid_.J * grid_.M; }
+  void initial_state(double CW, double* state) const override;
+  bool needs_circulation() const override { return true; }
+  void state_from(const RevolutionRecord& record, double* state) const override;
+  void update(const FlightState& flight, const double* state) override;
+  void induced(double psi, std::span<const double> r, const InducedVelocity& out) const override;
+  bool has_inplane() const override { return true; }
+  bool has_geometry() const override { return true; }
+  GeometryStep relax_geometry(const FlightState& flight) override;
+  double lambda_mean() const override { return lambda_free_ + lambda_i_mean_; }
+  double lambda_induced_mean() const override { return lambda_i_mean_; }
+
+  WakeDiagnostics diagnostics() const;
+  const WakeGrid& grid() const { return grid_; }
+  // Tip-vortex markers [j * (K + 1) + k] (hub frame: x aft, y starboard, z up; by R) and their
+  // circulation (by Omega R^2) and core radius (by R) per age.
+  std::span<const double> marker_x() const { return mx_; }
+  std::span<const double> marker_y() const { return my_; }
+  std::span<const double> marker_z() const { return mz_; }
+  double tip_gamma(int creation_step) const;
+  double tip_core(int age) const { return age < grid_.K ? tip_core_[age] : tip_core_.back(); }
+  // Induced velocity at the stations at the wake steps [j * M + i]: normal (down), x, y.
+  std::span<const double> normal() const { return qn_; }
+  std::span<const double> inplane_x() const { return qx_; }
+  std::span<const double> inplane_y() const { return qy_; }
+  std::span<const double> stations() const { return setup_.stations; }
+
+ private:
+  void set_flight(const FlightState& f);
+  void rebuild_structure();
+  void initial_geometry();
+  void rebuild_influence();
+  void apply_influence();
+
+  WakeSetup setup_;
+  WakeGrid grid_;
+  std::vector<double> edges_;  // strip edges, M + 1
+  std::vector<double> state_;  // Gamma [J * M], then height [J * M]
+  std::vector<TrailStructure> structure_;
+  std::vector<double> node_height_;  // [c * (M + 1) + m]
+  std::vector<double> mx_, my_, mz_;
+  std::vector<double> tip_core_;
+  std::vector<double> cn_, cx_, cy_;  // influence matrices, rows j * M + i, columns c * M + i
+  std::vector<double> qn_, qx_, qy_;
+  bool built_ = false;
+  int iterations_ = 0;
+  double last_change_ = 0.0;
+  double vx_ = 0, vy_ = 0, vz_ = 0, lambda_free_ = 0, lambda_i_mean_ = 0;
+  double descent_ =
+      0;  // prescribed descent of the near wake and root vortex: lambda_i at the last relaxation
+};
+
+}  // namespace rs::inflow

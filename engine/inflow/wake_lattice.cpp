@@ -1,0 +1,102 @@
+#include "engine/inflow/wake_lattice.hpp"
+
+#include <cmath>
+
+namespace rs::inflow {
+
+void WakeLattice::add(const double* a, const double* b, double core, int col0, int sign0, int col1,
+                      int sign1) {
+  if (sign0 == 0 && sign1 == 0) return;
+  if (sign0 != 0 && sign1 != 0 && col0 == col1 && sign0 == -sign1) return;  // cancels identically
+  ax_.push_back(a[0]), ay_.push_back(a[1]), az_.push_back(a[2]);
+  bx_.push_back(b[0]), by_.push_back(b[1]), bz_.push_back(b[2]);
+  core_.push_back(core);
+  col_.push_back({col0, col1});
+  sgn_.push_back({static_cast<std::int8_t>(sign0), static_cast<std::int8_t>(sign1)});
+}
+
+void WakeLattice::build(const WakeShape& w, int j, bool skip_own_bound) {
+  const WakeGrid& g = *w.grid;
+  const int J = g.J, K = g.K, Kn = g.K_near, M = g.M;
+  ax_.clear(), ay_.clear(), az_.clear(), bx_.clear(), by_.clear(), bz_.clear();
+  core_.clear(), col_.clear(), sgn_.clear();
+  const double h = g.step;
+  for (int b = 0; b < w.blades; ++b) {
+    const int jb = (j + b * (J / w.blades)) % J;
+    auto creation = [&](int k) { return ((jb - k) % J + J) % J; };
+    // Node m of the row of age k: the free marker for the tip, else released from the blade at its
+    // creation step and convected by the free stream and the prescribed descent (seed 4.31, D = 0).
+    auto node = [&](int k, int m, double* p) {
+      if (m == M) {
+        const std::size_t o = static_cast<std::size_t>(jb) * (K + 1) + k;
+        p[0] = w.mx[o], p[1] = w.my[o], p[2] = w.mz[o];
+        return;
+      }
+      const int c = creation(k);
+      const double rho = w.structure[c].node[m], psi = c * h, age = k * h;
+      p[0] = rho * std::cos(psi) + w.vx * age;
+      p[1] = rho * std::sin(psi) + w.vy * age;
+      p[2] = w.node_height[static_cast<std::size_t>(c) * (M + 1) + m] + (w.vz - w.descent) * age;
+    };
+    auto col = [&](int k, int i) { return creation(k) * M + w.structure[creation(k)].src[i]; };
+    double pa[3], pb[3];
+    // Near wake: spanwise rows (the first is the bound vortex) and trailers.
+    for (int k = 0; k <= Kn; ++k) {
+      if (k == 0 && b == 0 && skip_own_bound) continue;
+      for (int i = 0; i < M; ++i) {
+        node(k, i, pa);
+        node(k, i + 1, pb);
+        add(pa, pb, w.sheet_core, k < Kn ? col(k, i) : 0, k < Kn ? 1 : 0, k >= 1 ? col(k - 1, i) : 0,
+            k >= 1 ? -1 : 0);
+      }
+    }
+    for (int k = 0; k < Kn; ++k) {
+      for (int m = 0; m <= M; ++m) {
+        node(k, m, pa);
+        node(k + 1, m, pb);
+        add(pa, pb, m == M ? w.tip_core[k] : w.sheet_core, m >= 1 ? col(k, m - 1) : 0, m >= 1 ? 1 : 0,
+            m < M ? col(k, m) : 0, m < M ? -1 : 0);
+      }
+    }
+    // Far wake: rings root-mid (inner) and mid-tip (outer) per age.
+    auto inner = [&](int k) { return creation(k) * M + w.structure[creation(k)].src_inner; };
+    auto outer = [&](int k) { return col(k, M - 1); };
+    auto mid = [&](int k) { return w.structure[creation(k)].mid; };
+    double pr[3], pm[3], pt[3], qr[3], qm[3], qt[3];
+    for (int k = Kn; k <= K; ++k) {
+      node(k, 0, pr);
+      node(k, mid(k), pm);
+      node(k, M, pt);
+      add(pr, pm, w.sheet_core, k < K ? inner(k) : 0, k < K ? 1 : 0, k > Kn ? inner(k - 1) : 0,
+          k > Kn ? -1 : 0);
+      add(pm, pt, w.sheet_core, k < K ? outer(k) : 0, k < K ? 1 : 0, k > Kn ? outer(k - 1) : 0,
+          k > Kn ? -1 : 0);
+      if (k == K) break;
+      // Ring k's trailers run to the nodes of row k + 1 (a quad mesh: every ring stays closed even
+      // where the middle node moves from one creation step to the next).
+      node(k + 1, 0, qr);
+      node(k + 1, mid(k + 1), qm);
+      node(k + 1, M, qt);
+      add(pr, qr, w.sheet_core, inner(k), -1, 0, 0);
+      add(pm, qm, w.tip_core[k], inner(k), 1, outer(k), -1);
+      add(pt, qt, w.tip_core[k], outer(k), 1, 0, 0);
+    }
+  }
+  gamma_.assign(ax_.size(), 0.0);
+}
+
+kernels::SegmentSet WakeLattice::segments() const {
+  return {ax_.size(), ax_.data(), ay_.data(),    az_.data(),  bx_.data(),
+          by_.data(), bz_.data(), gamma_.data(), core_.data()};
+}
+
+void WakeLattice::strengths(std::span<const double> gamma) {
+  for (std::size_t s = 0; s < gamma_.size(); ++s) {
+    double v = 0.0;
+    for (int t = 0; t < 2; ++t)
+      if (sgn_[s][t] != 0) v += sgn_[s][t] * gamma[col_[s][t]];
+    gamma_[s] = v;
+  }
+}
+
+}  // namespace rs::inflow

@@ -1,0 +1,64 @@
+#pragma once
+// The straight vortex segments of all blades' wakes at one azimuth step of the reference blade (seed
+// 4.31-4.34, Figs. 4.4-4.5), as struct-of-arrays for the Biot-Savart kernels.
+//
+// Blade periodicity: at step j, blade b stands where the reference blade stands at step
+// j_b = j + b J / N_b, and its wake is the reference blade's wake at j_b. A wake element of age k
+// steps was released at creation step c = j_b - k with that step's circulation.
+//  - Near wake (ages 0 .. K_near): a lattice of vortex rings behind the strips of the M stations
+//    (wake_structure.hpp), prescribed geometry (released from the deformed blade, convected by the
+//    free stream and a uniform descent), except the tip node, which is the free tip vortex.
+//    Its first spanwise row is the blade's bound vortex.
+//  - Far wake (ages K_near .. K): the rolled-up wake, two rings per age between the root, middle and
+//    tip trailers: the tip vortex (free), the inboard vortex of the dual-peak model (or, single peak,
+//    a zero-strength middle line), the root vortex (prescribed), and the shed vorticity between them.
+// Every segment's circulation is a signed sum of at most two station circulations Gamma(c, i), the
+// columns c M + i of the influence matrix: the lattice is built from closed rings, so the wake is
+// divergence free at every node.
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "engine/inflow/wake_setup.hpp"
+#include "engine/inflow/wake_structure.hpp"
+#include "kernels/biot_savart.hpp"
+
+namespace rs::inflow {
+
+// What the lattice is built from; all arrays owned by the caller.
+struct WakeShape {
+  const WakeGrid* grid = nullptr;
+  int blades = 4;
+  std::span<const TrailStructure> structure;  // per creation step c
+  std::span<const double> node_height;        // [c * (M + 1) + m], the released nodes' heights
+  // Free tip-vortex markers [j * (K + 1) + k] (position at step j of the element of age k).
+  std::span<const double> mx, my, mz;
+  double vx = 0.0, vy = 0.0, vz = 0.0;  // free stream (x aft, y starboard, z up), by Omega R
+  double descent = 0.0;                 // prescribed induced descent of the near wake and root vortex
+  std::span<const double> tip_core;     // core radius of a tip-vortex segment from age k to k + 1, K values
+  double sheet_core = 0.0;              // core of all other segments
+};
+
+class WakeLattice {
+ public:
+  // Builds the segments at step j. With skip_own_bound the reference blade's bound vortex is left
+  // out (the blade's own stations lie on it).
+  void build(const WakeShape& w, int j, bool skip_own_bound);
+  std::size_t size() const { return ax_.size(); }
+  kernels::SegmentSet segments() const;
+  // Segment circulations from the station circulations gamma[c * M + i].
+  void strengths(std::span<const double> gamma);
+  // Terms of segment s: column and sign (sign 0: no term).
+  const std::array<int, 2>& columns(std::size_t s) const { return col_[s]; }
+  const std::array<std::int8_t, 2>& signs(std::size_t s) const { return sgn_[s]; }
+
+ private:
+  void add(const double* a, const double* b, double core, int col0, int sign0, int col1, int sign1);
+
+  std::vector<double> ax_, ay_, az_, bx_, by_, bz_, core_, gamma_;
+  std::vector<std::array<int, 2>> col_;
+  std::vector<std::array<std::int8_t, 2>> sgn_;
+};
+
+}  // namespace rs::inflow

@@ -1,0 +1,219 @@
+// The free-vortex wake (engine/inflow/free_wake.hpp). References: hand-computed trailed-vorticity
+// centroids; Helmholtz's theorem (vortex lines do not end: at every node of the lattice the
+// circulations in and out balance); momentum theory for the hover inflow (lambda = sqrt(C_T / 2));
+// Landgrebe's hover wake (JAHS 17(4), 1972) for the tip-vortex contraction and descent.
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <tuple>
+#include <vector>
+
+#include "engine/inflow/free_wake.hpp"
+#include "engine/inflow/wake_lattice.hpp"
+#include "engine/inflow/wake_structure.hpp"
+
+namespace {
+
+using namespace rs::inflow;
+
+// A Bo-105-like rotor: 4 blades, 19 stations at the midpoints of equal strips over [0.2, 1].
+WakeSetup bo105_setup(double omega = 0.5) {
+  WakeSetup s;
+  const int M = 19;
+  for (int i = 0; i < M; ++i) {
+    s.stations.push_back(0.2 + 0.8 * (i + 0.5) / M);
+    s.station_weights.push_back(0.8 / M);
+  }
+  s.chord = 0.27 / 4.91;
+  s.viscosity = 1.46e-5 / (44.4 * 4.91 * 4.91);
+  s.wake.relaxation = omega;
+  return s;
+}
+
+TEST(WakeStructure, SinglePeakReleasesTheTipVortexAtTheCentroidOfTheOutboardTrailedVorticity) {
+  const std::vector<double> edges{0.2, 0.4, 0.6, 0.8, 1.0};
+  const std::vector<double> g{1.0, 3.0, 2.0, 0.5};  // peak at station 1
+  TrailStructure s;
+  trail_structure(edges, g, 0.02, s);
+  EXPECT_FALSE(s.dual);
+  EXPECT_EQ(s.peak, 1);
+  EXPECT_EQ(s.src, (std::vector<int>{0, 1, 1, 1}));
+  // Trailed outboard of the peak: 1.0 at 0.6, 1.5 at 0.8, 0.5 at 1.0; centroid by hand.
+  EXPECT_NEAR(s.node[4], (1.0 * 0.6 + 1.5 * 0.8 + 0.5 * 1.0) / 3.0, 1e-15);
+  for (int m = 0; m < 4; ++m) EXPECT_LT(s.node[m], s.node[m + 1]);
+}
+
+TEST(WakeStructure, DualPeakCarriesTheOutboardPeakInTheTipVortex) {
+  const std::vector<double> edges{0.2, 0.4, 0.6, 0.8, 1.0};
+  const std::vector<double> g{1.0, 2.0, -1.5, -0.5};  // inboard peak 2 at station 1, outboard -1.5 at 2
+  TrailStructure s;
+  trail_structure(edges, g, 0.5, s);
+  ASSERT_TRUE(s.dual);
+  EXPECT_EQ(s.src, (std::vector<int>{0, 1, 2, 2}));  // tip vortex strength = outboard peak
+  EXPECT_EQ(s.mid, 2);
+  EXPECT_NEAR(s.node[2], 0.6, 1e-15);  // between the peaks only edge 0.6 trails (3.5)
+  // Outboard of the outboard peak: -1.0 at 0.8 and -0.5 at 1.0 (tau = g[m-1] - g[m]).
+  EXPECT_NEAR(s.node[4], (-1.0 * 0.8 - 0.5 * 1.0) / -1.5, 1e-15);
+  // Below the threshold the same circulation is single-peak.
+  trail_structure(edges, g, 0.8, s);
+  EXPECT_FALSE(s.dual);
+}
+
+// Helmholtz: the lattice is built from closed rings, so at every node the circulation flowing in
+// equals the circulation flowing out, for any circulation, at any step.
+TEST(WakeLattice, VortexLinesDoNotEnd) {
+  const WakeSetup setup = bo105_setup();
+  WakeSetup s = setup;
+  s.wake.azimuth_step_deg = 30.0;
+  s.wake.turns = 2;
+  s.wake.near_wake_deg = 60.0;
+  const WakeGrid g = wake_grid(s);
+  const int J = g.J, K = g.K, M = g.M;
+  std::vector<double> edges(M + 1);
+  edges[0] = 0.2, edges[M] = 1.0;
+  for (int i = 1; i < M; ++i) edges[i] = 0.5 * (s.stations[i - 1] + s.stations[i]);
+  std::vector<double> gamma(J * M);
+  std::vector<TrailStructure> st(J);
+  for (int c = 0; c < J; ++c) {
+    for (int i = 0; i < M; ++i)  // a negative tip part on some steps: dual-peak structures too
+      gamma[c * M + i] = std::sin(3.0 * s.stations[i] + c) + 0.4 * std::cos(7.0 * s.stations[i] * (c + 1));
+    trail_structure(edges, std::span<const double>(gamma).subspan(c * M, M), 0.1, st[c]);
+  }
+  std::vector<double> heights(J * (M + 1)), mx(J * (K + 1)), my(mx.size()), mz(mx.size());
+  for (std::size_t n = 0; n < heights.size(); ++n) heights[n] = 0.01 * std::sin(0.3 * n);
+  for (int j = 0; j < J; ++j)
+    for (int k = 0; k <= K; ++k) {
+      const double psi = (j - k) * g.step, rho = st[((j - k) % J + J) % J].node[M];
+      const std::size_t o = j * (K + 1) + k;
+      mx[o] = rho * std::cos(psi) + 0.2 * k * g.step;
+      my[o] = rho * std::sin(psi);
+      mz[o] = -0.03 * k * g.step + 0.002 * std::sin(k);
+    }
+  std::vector<double> core(K, 0.01);
+  const WakeShape shape{&g, s.blades, st, heights, mx, my, mz, 0.2, 0.0, -0.01, 0.03, core, 0.05};
+  for (int j = 0; j < J; j += 5) {
+    WakeLattice lattice;
+    lattice.build(shape, j, false);
+    lattice.strengths(gamma);
+    const auto seg = lattice.segments();
+    std::map<std::tuple<double, double, double>, double> balance;
+    for (std::size_t n = 0; n < seg.count; ++n) {
+      balance[{seg.ax[n], seg.ay[n], seg.az[n]}] -= seg.gamma[n];
+      balance[{seg.bx[n], seg.by[n], seg.bz[n]}] += seg.gamma[n];
+    }
+    // The far end of the wake and the blades' root and tip (where the bound vortex turns into the
+    // trailers) balance too: the rings are closed everywhere.
+    for (const auto& [p, b] : balance) EXPECT_NEAR(b, 0.0, 1e-12) << "step " << j;
+  }
+}
+
+double landgrebe_radius(double CT, double age) {
+  const double A = 0.78, L = 0.145 + 27.0 * CT;
+  return A + (1.0 - A) * std::exp(-L * age);
+}
+
+// Hover, constant circulation (the ideal rotor of momentum theory), relaxed to convergence.
+class HoverWake : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    wake = new FreeWakeInflow(bo105_setup(0.5));
+    std::vector<double> st(wake->state_size());
+    wake->initial_state(CT, st.data());
+    wake->update({0.0, 0.0}, st.data());
+    for (int it = 0; it < 40; ++it) last = wake->relax_geometry({0.0, 0.0});
+  }
+  static void TearDownTestSuite() { delete wake; }
+  static constexpr double CT = 0.005;
+  static inline FreeWakeInflow* wake = nullptr;
+  static inline GeometryStep last;
+};
+
+TEST_F(HoverWake, Converges) {
+  EXPECT_LT(last.change, 1e-4);
+}
+
+TEST_F(HoverWake, InflowMatchesMomentumTheory) {
+  // Momentum theory for the constant-circulation rotor: lambda = sqrt(C_T / 2) = 0.05. The wake is a
+  // tip and a root vortex per blade, so there is no tip loss beyond the contraction; measured
+  // 0.0514 (2.8 % above), tolerance 5 %.
+  EXPECT_NEAR(wake->lambda_induced_mean(), std::sqrt(CT / 2.0), 0.05 * std::sqrt(CT / 2.0));
+}
+
+TEST_F(HoverWake, ContractionMatchesLandgrebe) {
+  // Landgrebe's contraction r/R = A + (1 - A) exp(-Lambda psi_w): measured 0.821 against 0.818 at one
+  // revolution and 0.779 against 0.787 at two; tolerance 0.02 R.
+  const int J = wake->grid().J, K = wake->grid().K;
+  for (int rev = 1; rev <= 2; ++rev) {
+    double r = 0.0;
+    for (int j = 0; j < J; ++j) {
+      const std::size_t o = static_cast<std::size_t>(j) * (K + 1) + rev * J;
+      r += std::hypot(wake->marker_x()[o], wake->marker_y()[o]) / J;
+    }
+    EXPECT_NEAR(r, landgrebe_radius(CT, 2.0 * std::numbers::pi * rev), 0.02) << rev << " rev";
+  }
+}
+
+TEST_F(HoverWake, DescentAfterTheFirstBladePassageIsOfLandgrebesSize) {
+  // Landgrebe: k2 = -(1.41 + 0.0141 theta_tw) sqrt(C_T / 2) per radian after the first blade passage
+  // (theta_tw = -8 deg: -0.0649). Measured between one and two revolutions: -0.044 (32 % slower), so
+  // the tolerance is 40 %. Before the first passage Landgrebe has a slow descent
+  // (k1 = -0.25 (C_T / sigma + 0.001 theta_tw) = -0.016); this wake rises instead (+0.025), see the
+  // README ("Free wake: what is measured").
+  const int J = wake->grid().J, K = wake->grid().K;
+  const double k2 = -(1.41 + 0.0141 * -8.0) * std::sqrt(CT / 2.0);
+  double z1 = 0.0, z2 = 0.0;
+  for (int j = 0; j < J; ++j) {
+    z1 += wake->marker_z()[static_cast<std::size_t>(j) * (K + 1) + J] / J;
+    z2 += wake->marker_z()[static_cast<std::size_t>(j) * (K + 1) + 2 * J] / J;
+  }
+  const double rate = (z2 - z1) / (2.0 * std::numbers::pi);
+  EXPECT_LT(rate, 0.0);
+  EXPECT_NEAR(rate, k2, 0.4 * std::abs(k2));
+}
+
+TEST_F(HoverWake, InducedInterpolatesTheWakeStepsWithTheirRate) {
+  const int M = wake->grid().M;
+  const auto r = wake->stations();
+  std::vector<double> n(M), nr(M), x(M), xr(M), y(M), yr(M), n2(M), d(M);
+  const InducedVelocity out{n.data(), nr.data(), x.data(), xr.data(), y.data(), yr.data()};
+  for (int j : {0, 7, 35}) {
+    wake->induced(j * wake->grid().step, r, out);
+    for (int i = 0; i < M; ++i) EXPECT_NEAR(n[i], wake->normal()[j * M + i], 1e-14);
+  }
+  // The rate is the derivative of the interpolant: central difference, h = 1e-6.
+  const double psi = 1.234, h = 1e-6;
+  wake->induced(psi, r, out);
+  const InducedVelocity o2{n2.data(), d.data(), x.data(), xr.data(), y.data(), yr.data()};
+  std::vector<double> lo(M);
+  wake->induced(psi + h, r, o2);
+  const std::vector<double> hi = n2;
+  wake->induced(psi - h, r, o2);
+  for (int i = 0; i < M; ++i) EXPECT_NEAR(nr[i], (hi[i] - n2[i]) / (2 * h), 1e-7);
+}
+
+// A case is a pure function of its configuration: the steps are split over threads, each writes its
+// own rows, so one thread and many give the same bits.
+TEST(FreeWake, SameBitsForAnyThreadCount) {
+  auto run = [](int threads) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    WakeSetup s = bo105_setup(0.5);
+    s.wake.turns = 2;
+    FreeWakeInflow w(s);
+    std::vector<double> st(w.state_size());
+    w.initial_state(0.005, st.data());
+    for (int n = 0; n < w.grid().J * w.grid().M; ++n) st[n] *= 1.0 + 0.3 * std::sin(0.1 * n);
+    w.update({0.3, 0.08}, st.data());
+    for (int it = 0; it < 3; ++it) w.relax_geometry({0.3, 0.08});
+    std::vector<double> out(w.marker_z().begin(), w.marker_z().end());
+    out.insert(out.end(), w.normal().begin(), w.normal().end());
+    return out;
+  };
+  const auto a = run(1), b = run(2);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t n = 0; n < a.size(); ++n) ASSERT_EQ(a[n], b[n]) << n;
+}
+
+}  // namespace
