@@ -1,7 +1,10 @@
 // bench_case: cost of one trimmed baseline case (bo105 preset, propulsive trim, uniform inflow) at
-// mu = 0.30, 0.20 and 0.35, on one thread (cases are serial). Best of N runs (--repeat N, default 3)
-// with the spread of the N; ratios against the seed's AVINOR figure and the 1 s target.
-// A timing program, not a test: it checks nothing beyond convergence and repeatability.
+// mu = 0.30, 0.20 and 0.35, and of the free-wake case at mu = 0.30 (inflow.model = "free_wake",
+// default [wake]), on one thread (oneTBB limited to one: the wake's steps are otherwise parallel). Best of N
+// runs (--repeat N, default 3) with the spread of the N; ratios against the seed's AVINOR figure and the
+// issue's 1 s target. A timing program, not a test: it checks nothing beyond convergence and repeatability.
+#include <tbb/global_control.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -22,19 +25,21 @@ constexpr double kTargetSecondsPerCase = 1.0;  // the issue's target per trimmed
 
 struct Row {
   double mu = 0.0;
+  bool wake = false;
   double best_s = 0.0, worst_s = 0.0;
   int revolutions = 0;
   long ode_steps = 0, rhs = 0;
   bool converged = true, repeatable = true;
 };
 
-Row time_case(double mu, int repeat) {
+Row time_case(double mu, int repeat, rs::InflowModel inflow = rs::InflowModel::uniform) {
   rs::CaseConfig cfg = rs::load_case_config("", {});
   cfg.flight.mu = mu;
-  cfg.inflow.model = rs::InflowModel::uniform;
+  cfg.inflow.model = inflow;
   rs::validate(cfg);
   Row row;
   row.mu = mu;
+  row.wake = inflow == rs::InflowModel::free_wake;
   for (int k = 0; k < repeat; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     const rs::CaseResult res = rs::run_case(cfg);
@@ -77,8 +82,10 @@ int main(int argc, char** argv) {
       "(engine built from git %s)\n",
       repeat, rs::kGitRevision);
   std::vector<Row> rows;
+  tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
   try {
     for (double mu : {0.30, 0.20, 0.35}) rows.push_back(time_case(mu, repeat));
+    rows.push_back(time_case(0.30, repeat, rs::InflowModel::free_wake));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_case: %s\n", e.what());
     return 1;
@@ -86,13 +93,21 @@ int main(int argc, char** argv) {
   for (const Row& r : rows) {
     const double per_rev = r.best_s / r.revolutions;
     std::printf(
-        "case mu=%.2f: %.3f s/case, %.2f ms/rev, %.2f us/RHS-eval (case time / RHS evaluations), "
+        "case mu=%.2f%s: %.3f s/case, %.2f ms/rev, %.2f us/RHS-eval (case time / RHS evaluations), "
         "%d rev, %ld ODE steps, %ld RHS evals; spread (worst-best)/best %.1f%%%s%s\n",
-        r.mu, r.best_s, 1e3 * per_rev, 1e6 * r.best_s / static_cast<double>(r.rhs), r.revolutions,
-        r.ode_steps, r.rhs, 100.0 * (r.worst_s - r.best_s) / r.best_s, r.converged ? "" : "; NOT CONVERGED",
+        r.mu, r.wake ? " free wake" : "", r.best_s, 1e3 * per_rev,
+        1e6 * r.best_s / static_cast<double>(r.rhs), r.revolutions, r.ode_steps, r.rhs,
+        100.0 * (r.worst_s - r.best_s) / r.best_s, r.converged ? "" : "; NOT CONVERGED",
         r.repeatable ? "" : "; COUNTS DIFFER BETWEEN RUNS");
   }
+  std::printf(
+      "ratio free wake / uniform inflow at mu=0.30 (same run, 1 thread): %.1fx; free wake / target 3 s = "
+      "%.2f "
+      "(%s)\n",
+      rows[3].best_s / rows[0].best_s, rows[3].best_s / 3.0,
+      rows[3].best_s <= 3.0 ? "target met" : "target missed");
   for (const Row& r : rows) {
+    if (r.wake) continue;
     const double per_rev = r.best_s / r.revolutions;
     std::printf(
         "ratio mu=%.2f: seed 34 s/rev (AVINOR, 8 cores, another machine and code) / ours %.2f ms/rev "

@@ -91,6 +91,7 @@ struct WakeConfig {
   double relaxation = 0.25;              // omega of the geometry relaxation
   double tolerance = 5e-3;           // RMS change of the tip-vortex markers over the disk per relaxation, / R
   int max_iterations = 30;           // geometry relaxations (each followed by a periodic solve)
+  int structure_iterations = 6;      // relaxations that rebuild the trailed structure, then held
   double dual_peak_threshold = 0.5;  // outboard negative peak / inboard peak above which: dual, E
 };
 

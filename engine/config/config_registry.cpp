@@ -264,6 +264,7 @@ std::vector<KeyInfo> build_registry() {
       RS_KEY(real, wake, relaxation, "1", {ex(0), in(1)}, "", "Relaxation factor omega of the geometry: X <- X + omega (X_new - X)"),
       RS_KEY(real, wake, tolerance, "R", {ex(0), in(1)}, "", "Geometry converged when the RMS change of the tip-vortex markers in one relaxation is below this"),
       RS_KEY(integer, wake, max_iterations, "1", {in(1), in(500)}, "", "Geometry relaxations before the case fails (each followed by a periodic solve at the new geometry)"),
+      RS_KEY(integer, wake, structure_iterations, "1", {in(1), in(500)}, "", "Relaxations during which the trailed structure (peak stations, single or dual peak, release radii; seed Figs. 4.4-4.5) is rebuilt from the circulation; after them it is held and only the strengths follow the circulation"),
       RS_KEY(real, wake, dual_peak_threshold, "1", {in(0), in(1)}, "E", "A negative outboard circulation peak larger than this fraction of the inboard peak selects the dual-peak model at that azimuth (seed Fig. 4.5); default is an estimate"),
       // ---- [fuselage] ----------------------------------------------------------------------------------
       RS_KEY(real, fuselage, drag_coefficient, "1", {in(0), in(1)}, "C", "Fuselage drag D_f = 1/2 rho V^2 C_df pi R^2 (seed C.13, with its 1/2): C_df"),

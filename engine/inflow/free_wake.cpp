@@ -119,6 +119,7 @@ void FreeWakeInflow::update(const FlightState& flight, const double* state) {
   set_flight(flight);
   std::copy(state, state + state_size(), state_.begin());
   if (!built_) {
+    geo_state_ = state_;
     rebuild_structure();
     initial_geometry();
     rebuild_influence();
@@ -131,9 +132,16 @@ void FreeWakeInflow::rebuild_structure() {
   const int J = grid_.J, M = grid_.M;
   const std::span<const double> r = setup_.stations;
   for (int c = 0; c < J; ++c) {
-    trail_structure(edges_, std::span<const double>(state_).subspan(c * M, M),
-                    setup_.wake.dual_peak_threshold, structure_[c]);
-    const double* z = state_.data() + J * M + c * M;
+    const bool before = !structure_[c].node.empty();
+    const double release = before ? structure_[c].node[M] : -1.0;
+    trail_structure(edges_, std::span<const double>(geo_state_).subspan(c * M, M),
+                    setup_.wake.dual_peak_threshold, structure_[c], before ? structure_[c].peak : -1);
+    // The release radius is relaxed too: where two maxima of the circulation compete, the peak
+    // station, and with it the trailed centroid, jumps from one trim to the next.
+    if (release > 0.0)
+      move_release(edges_, release + setup_.wake.relaxation * (structure_[c].node[M] - release),
+                   structure_[c]);
+    const double* z = geo_state_.data() + J * M + c * M;
     for (int m = 0; m <= M; ++m)
       node_height_[static_cast<std::size_t>(c) * (M + 1) + m] = at_radius(r, z, structure_[c].node[m]);
   }
@@ -144,6 +152,18 @@ void FreeWakeInflow::rebuild_structure() {
     mx_[o] = rho * std::cos(psi);
     my_[o] = rho * std::sin(psi);
     mz_[o] = node_height_[static_cast<std::size_t>(j) * (M + 1) + M];
+  }
+}
+
+void FreeWakeInflow::rebuild_heights() {
+  const int J = grid_.J, M = grid_.M;
+  const std::span<const double> r = setup_.stations;
+  for (int c = 0; c < J; ++c) {
+    const double* z = geo_state_.data() + J * M + c * M;
+    for (int m = 0; m <= M; ++m)
+      node_height_[static_cast<std::size_t>(c) * (M + 1) + m] = at_radius(r, z, structure_[c].node[m]);
+    mz_[static_cast<std::size_t>(c) * (grid_.K + 1)] =
+        node_height_[static_cast<std::size_t>(c) * (M + 1) + M];
   }
 }
 
@@ -194,7 +214,7 @@ void FreeWakeInflow::rebuild_influence() {
     for (int i = 0; i < M; ++i) {
       px[i] = setup_.stations[i] * std::cos(psi);
       py[i] = setup_.stations[i] * std::sin(psi);
-      pz[i] = state_[J * M + j * M + i];
+      pz[i] = geo_state_[J * M + j * M + i];
     }
     kernels::influence_coefficients_simd(core, lattice.segments(),
                                          {static_cast<std::size_t>(M), px.data(), py.data(), pz.data()},
@@ -241,7 +261,19 @@ void FreeWakeInflow::apply_influence() {
 GeometryStep FreeWakeInflow::relax_geometry(const FlightState& flight) {
   if (!built_) throw std::logic_error("free wake: relax_geometry before the first update");
   set_flight(flight);
-  rebuild_structure();
+  // The circulation and blade positions the geometry is built from are relaxed like the markers:
+  // where the circulation has a broad maximum, its peak station and so the release radius (the
+  // trailed centroid) can jump between trims, and a release point that jumps moves the whole vortex.
+  for (std::size_t n = 0; n < geo_state_.size(); ++n)
+    geo_state_[n] += setup_.wake.relaxation * (state_[n] - geo_state_[n]);
+  // The trailed structure follows the circulation for the first wake.structure_iterations
+  // relaxations and is then held (only the blade heights follow): rebuilt every time, the peak
+  // station moves with the circulation from one trim to the next, the release point with it, and the
+  // coupled iteration at mu = 0.3 kept changing the geometry by 0.03-0.1 R instead of converging.
+  if (iterations_ < setup_.wake.structure_iterations)
+    rebuild_structure();
+  else
+    rebuild_heights();
   descent_ = std::max(0.0, lambda_i_mean_);
   const int J = grid_.J, K = grid_.K;
   const std::size_t nm = static_cast<std::size_t>(J) * (K + 1);

@@ -70,14 +70,16 @@ class FreeWakeInflow final : public InflowModel {
  private:
   void set_flight(const FlightState& f);
   void rebuild_structure();
+  void rebuild_heights();
   void initial_geometry();
   void rebuild_influence();
   void apply_influence();
 
   WakeSetup setup_;
   WakeGrid grid_;
-  std::vector<double> edges_;  // strip edges, M + 1
-  std::vector<double> state_;  // Gamma [J * M], then height [J * M]
+  std::vector<double> edges_;      // strip edges, M + 1
+  std::vector<double> state_;      // Gamma [J * M], then height [J * M]
+  std::vector<double> geo_state_;  // the same, relaxed: what the geometry and its structure are built from
   std::vector<TrailStructure> structure_;
   std::vector<double> node_height_;  // [c * (M + 1) + m]
   std::vector<double> mx_, my_, mz_;

@@ -31,11 +31,17 @@ void spread(std::span<const double> edges, std::vector<double>& node, int first,
 }  // namespace
 
 void trail_structure(std::span<const double> edges, std::span<const double> g, double threshold,
-                     TrailStructure& s) {
+                     TrailStructure& s, int previous_peak) {
   const int M = static_cast<int>(g.size());
   s.src.resize(M);
   s.node.assign(edges.begin(), edges.end());
-  const int p = static_cast<int>(std::max_element(g.begin(), g.end()) - g.begin());
+  int p = static_cast<int>(std::max_element(g.begin(), g.end()) - g.begin());
+  // Hysteresis: the previous peak station stays the peak while its circulation is within
+  // kPeakHysteresis of the maximum, so two nearly equal maxima do not trade places from one call to
+  // the next (the release radius would jump with them).
+  if (previous_peak >= 0 && previous_peak < M && g[p] > 0.0 &&
+      g[previous_peak] >= (1.0 - kPeakHysteresis) * g[p])
+    p = previous_peak;
   int o = -1;  // the outboard negative peak, if any
   if (p + 1 < M) {
     o = static_cast<int>(std::min_element(g.begin() + p + 1, g.end()) - g.begin());
@@ -58,6 +64,13 @@ void trail_structure(std::span<const double> edges, std::span<const double> g, d
   s.mid = p + 1;
   s.node[s.mid] = trailed_centroid(edges, g, p + 1, o);
   s.node[M] = trailed_centroid(edges, g, o + 1, M);
+  spread(edges, s.node, s.mid, M);
+}
+
+void move_release(std::span<const double> edges, double tip, TrailStructure& s) {
+  const int M = static_cast<int>(s.node.size()) - 1;
+  const double lo = s.node[s.mid] + 1e-3 * (edges[M] - edges[0]);
+  s.node[M] = std::clamp(tip, lo, edges[M]);
   spread(edges, s.node, s.mid, M);
 }
 

@@ -31,8 +31,17 @@ struct TrailStructure {
   std::vector<double> node;  // node radii, M + 1; node[M] = tip-vortex release radius
 };
 
-// edges: M + 1 strip edges (root cutout, midpoints, tip); gamma: M station circulations.
+// The previous peak station stays the peak while its circulation is within this fraction of the
+// maximum (trail_structure's previous_peak).
+inline constexpr double kPeakHysteresis = 0.05;
+
+// edges: M + 1 strip edges (root cutout, midpoints, tip); gamma: M station circulations;
+// previous_peak: the peak station of the last structure at this azimuth (-1: none).
 void trail_structure(std::span<const double> edges, std::span<const double> gamma, double dual_threshold,
-                     TrailStructure& out);
+                     TrailStructure& out, int previous_peak = -1);
+
+// Moves the tip-vortex release radius to tip (kept outboard of the middle node), spreading the nodes
+// between them again.
+void move_release(std::span<const double> edges, double tip, TrailStructure& s);
 
 }  // namespace rs::inflow

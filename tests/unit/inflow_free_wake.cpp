@@ -44,6 +44,14 @@ TEST(WakeStructure, SinglePeakReleasesTheTipVortexAtTheCentroidOfTheOutboardTrai
   // Trailed outboard of the peak: 1.0 at 0.6, 1.5 at 0.8, 0.5 at 1.0; centroid by hand.
   EXPECT_NEAR(s.node[4], (1.0 * 0.6 + 1.5 * 0.8 + 0.5 * 1.0) / 3.0, 1e-15);
   for (int m = 0; m < 4; ++m) EXPECT_LT(s.node[m], s.node[m + 1]);
+  // Hysteresis: a previous peak within kPeakHysteresis (5 %) of the maximum stays the peak, one
+  // further below does not.
+  const std::vector<double> two{2.9, 3.0, 1.0, 0.5};
+  trail_structure(edges, two, 0.02, s, 0);
+  EXPECT_EQ(s.peak, 0);
+  const std::vector<double> far{2.8, 3.0, 1.0, 0.5};
+  trail_structure(edges, far, 0.02, s, 0);
+  EXPECT_EQ(s.peak, 1);
 }
 
 TEST(WakeStructure, DualPeakCarriesTheOutboardPeakInTheTipVortex) {
@@ -115,83 +123,67 @@ double landgrebe_radius(double CT, double age) {
   return A + (1.0 - A) * std::exp(-L * age);
 }
 
-// Hover, constant circulation (the ideal rotor of momentum theory), relaxed to convergence.
-class HoverWake : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    wake = new FreeWakeInflow(bo105_setup(0.5));
-    std::vector<double> st(wake->state_size());
-    wake->initial_state(CT, st.data());
-    wake->update({0.0, 0.0}, st.data());
-    for (int it = 0; it < 40; ++it) last = wake->relax_geometry({0.0, 0.0});
+// Hover, constant circulation (the ideal rotor of momentum theory), relaxed to convergence. One
+// relaxed wake serves all the checks below (one test: ctest runs each test in its own process).
+TEST(HoverWake, MatchesMomentumTheoryAndLandgrebe) {
+  constexpr double CT = 0.005;
+  FreeWakeInflow wake(bo105_setup(0.5));
+  {
+    std::vector<double> st(wake.state_size());
+    wake.initial_state(CT, st.data());
+    wake.update({0.0, 0.0}, st.data());
   }
-  static void TearDownTestSuite() { delete wake; }
-  static constexpr double CT = 0.005;
-  static inline FreeWakeInflow* wake = nullptr;
-  static inline GeometryStep last;
-};
-
-TEST_F(HoverWake, Converges) {
+  GeometryStep last;
+  for (int it = 0; it < 40; ++it) last = wake.relax_geometry({0.0, 0.0});
   EXPECT_LT(last.change, 1e-4);
-}
 
-TEST_F(HoverWake, InflowMatchesMomentumTheory) {
   // Momentum theory for the constant-circulation rotor: lambda = sqrt(C_T / 2) = 0.05. The wake is a
   // tip and a root vortex per blade, so there is no tip loss beyond the contraction; measured
   // 0.0514 (2.8 % above), tolerance 5 %.
-  EXPECT_NEAR(wake->lambda_induced_mean(), std::sqrt(CT / 2.0), 0.05 * std::sqrt(CT / 2.0));
-}
+  EXPECT_NEAR(wake.lambda_induced_mean(), std::sqrt(CT / 2.0), 0.05 * std::sqrt(CT / 2.0));
 
-TEST_F(HoverWake, ContractionMatchesLandgrebe) {
   // Landgrebe's contraction r/R = A + (1 - A) exp(-Lambda psi_w): measured 0.821 against 0.818 at one
   // revolution and 0.779 against 0.787 at two; tolerance 0.02 R.
-  const int J = wake->grid().J, K = wake->grid().K;
+  const int J = wake.grid().J, K = wake.grid().K;
   for (int rev = 1; rev <= 2; ++rev) {
     double r = 0.0;
     for (int j = 0; j < J; ++j) {
       const std::size_t o = static_cast<std::size_t>(j) * (K + 1) + rev * J;
-      r += std::hypot(wake->marker_x()[o], wake->marker_y()[o]) / J;
+      r += std::hypot(wake.marker_x()[o], wake.marker_y()[o]) / J;
     }
     EXPECT_NEAR(r, landgrebe_radius(CT, 2.0 * std::numbers::pi * rev), 0.02) << rev << " rev";
   }
-}
 
-TEST_F(HoverWake, DescentAfterTheFirstBladePassageIsOfLandgrebesSize) {
   // Landgrebe: k2 = -(1.41 + 0.0141 theta_tw) sqrt(C_T / 2) per radian after the first blade passage
   // (theta_tw = -8 deg: -0.0649). Measured between one and two revolutions: -0.044 (32 % slower), so
   // the tolerance is 40 %. Before the first passage Landgrebe has a slow descent
   // (k1 = -0.25 (C_T / sigma + 0.001 theta_tw) = -0.016); this wake rises instead (+0.025), see the
   // README ("Free wake: what is measured").
-  const int J = wake->grid().J, K = wake->grid().K;
   const double k2 = -(1.41 + 0.0141 * -8.0) * std::sqrt(CT / 2.0);
   double z1 = 0.0, z2 = 0.0;
   for (int j = 0; j < J; ++j) {
-    z1 += wake->marker_z()[static_cast<std::size_t>(j) * (K + 1) + J] / J;
-    z2 += wake->marker_z()[static_cast<std::size_t>(j) * (K + 1) + 2 * J] / J;
+    z1 += wake.marker_z()[static_cast<std::size_t>(j) * (K + 1) + J] / J;
+    z2 += wake.marker_z()[static_cast<std::size_t>(j) * (K + 1) + 2 * J] / J;
   }
   const double rate = (z2 - z1) / (2.0 * std::numbers::pi);
   EXPECT_LT(rate, 0.0);
   EXPECT_NEAR(rate, k2, 0.4 * std::abs(k2));
-}
 
-TEST_F(HoverWake, InducedInterpolatesTheWakeStepsWithTheirRate) {
-  const int M = wake->grid().M;
-  const auto r = wake->stations();
-  std::vector<double> n(M), nr(M), x(M), xr(M), y(M), yr(M), n2(M), d(M);
+  // induced() interpolates the wake steps, and its rate is the derivative of the interpolant
+  // (central difference, h = 1e-6).
+  const int M = wake.grid().M;
+  const auto stations = wake.stations();
+  std::vector<double> n(M), nr(M), x(M), xr(M), y(M), yr(M), hi(M), lo(M), d(M);
   const InducedVelocity out{n.data(), nr.data(), x.data(), xr.data(), y.data(), yr.data()};
   for (int j : {0, 7, 35}) {
-    wake->induced(j * wake->grid().step, r, out);
-    for (int i = 0; i < M; ++i) EXPECT_NEAR(n[i], wake->normal()[j * M + i], 1e-14);
+    wake.induced(j * wake.grid().step, stations, out);
+    for (int i = 0; i < M; ++i) EXPECT_NEAR(n[i], wake.normal()[j * M + i], 1e-14);
   }
-  // The rate is the derivative of the interpolant: central difference, h = 1e-6.
   const double psi = 1.234, h = 1e-6;
-  wake->induced(psi, r, out);
-  const InducedVelocity o2{n2.data(), d.data(), x.data(), xr.data(), y.data(), yr.data()};
-  std::vector<double> lo(M);
-  wake->induced(psi + h, r, o2);
-  const std::vector<double> hi = n2;
-  wake->induced(psi - h, r, o2);
-  for (int i = 0; i < M; ++i) EXPECT_NEAR(nr[i], (hi[i] - n2[i]) / (2 * h), 1e-7);
+  wake.induced(psi, stations, out);
+  wake.induced(psi + h, stations, {hi.data(), d.data(), x.data(), xr.data(), y.data(), yr.data()});
+  wake.induced(psi - h, stations, {lo.data(), d.data(), x.data(), xr.data(), y.data(), yr.data()});
+  for (int i = 0; i < M; ++i) EXPECT_NEAR(nr[i], (hi[i] - lo[i]) / (2 * h), 1e-7);
 }
 
 // A case is a pure function of its configuration: the steps are split over threads, each writes its

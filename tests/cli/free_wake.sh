@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# `rotorsweep case` with inflow.model = "free_wake" at mu = 0.30: the coupled wake and trim converge
+# (exit 0), the wake's diagnostics and files are written, the disk-mean inflow is near Glauert's and
+# its fore-aft gradient is positive and of Drees' size, and scripts/plot_wake.py draws the files.
+# References: Glauert's momentum relation lambda_i = C_T / (2 sqrt(mu^2 + lambda^2)); Drees'
+# kappa_x = 4/3 (1 - cos chi - 1.8 mu^2) / sin chi, tan chi = mu / lambda (Leishman, ch. 3).
+# Usage: bash free_wake.sh /path/to/rotorsweep /path/to/repo
+set -u
+BIN=$1
+SRC=${2:-.}
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+PY=python3
+[ -x /usr/bin/python3 ] && PY=/usr/bin/python3
+
+"$BIN" case --set inflow.model=uniform --wake "$TMP/w.csv" >/dev/null 2>"$TMP/err"
+[ $? -eq 2 ] || fail "--wake without the free wake must be exit 2"
+grep -q "inflow.model" "$TMP/err" || fail "the --wake refusal does not name inflow.model: $(cat "$TMP/err")"
+
+"$BIN" case --set flight.mu=0.3 --set inflow.model=free_wake --json --wake "$TMP/wake.csv" \
+  --inflow-map "$TMP/inflow.csv" >"$TMP/case.json" 2>"$TMP/err" \
+  || fail "free-wake case at mu = 0.3 exited $?: $(tail -3 "$TMP/err") $(head -c 400 "$TMP/case.json")"
+
+$PY - "$TMP/case.json" "$TMP/wake.csv" "$TMP/inflow.csv" <<'PY' || fail "free-wake results"
+import csv, json, math, sys
+d = json.load(open(sys.argv[1]))
+assert d["converged"], d["reason"]
+inf = d["inflow"]
+assert inf["model"] == "free_wake", inf
+w = inf["wake"]
+for k in ("geometry_iterations", "last_change_over_R", "tolerance_over_R", "tip_gamma_min_m2_s",
+          "tip_gamma_max_m2_s", "dual_peak_steps", "miss_distance_m", "miss_psi_deg", "miss_r_over_R", "segments"):
+    assert k in w, k
+assert w["geometry_iterations"] >= 1 and w["last_change_over_R"] < w["tolerance_over_R"], w
+assert w["segments"] > 1000 and w["miss_distance_m"] >= 0.0, w
+assert 0.0 < w["tip_gamma_min_m2_s"] <= w["tip_gamma_max_m2_s"] < 100.0, w  # single peak at mu = 0.3
+
+# Glauert: measured +12 % at mu = 0.30 (and -23 % at 0.20, +15 % at 0.35: README); tolerance 25 %.
+mu, CT = d["mu"], d["CT"]
+lam_c = mu * math.tan(math.radians(d["trim"]["alpha_R_deg"]))
+li = inf["lambda_mean"] - lam_c
+g = math.sqrt(CT / 2)
+for _ in range(200):
+    g = CT / (2 * math.sqrt(mu * mu + (lam_c + g) ** 2))
+assert abs(li / g - 1) < 0.25, (li, g)
+
+rows = [r for r in csv.reader(l for l in open(sys.argv[2]) if not l.startswith("#"))]
+assert rows[0] == ["psi_deg", "age_deg", "x_m", "y_m", "z_m", "x_over_R", "y_over_R", "z_over_R",
+                   "gamma_m2_s", "core_radius_m"], rows[0]
+assert len(rows) - 1 == 36 * (4 * 36 + 1), len(rows)  # 10 deg steps, 4 turns
+age0 = [r for r in rows[1:] if float(r[1]) == 0.0]
+for r in age0:  # released at the blade, inside the disk (4.33)
+    rr = math.hypot(float(r[5]), float(r[6]))
+    assert 0.2 <= rr <= 1.0 + 1e-12, r
+
+rows = [r for r in csv.reader(l for l in open(sys.argv[3]) if not l.startswith("#"))]
+assert rows[0] == ["psi_deg", "r_over_R", "lambda_i", "ux_i", "uy_i", "w_down_m_s"], rows[0]
+# Least-squares first-harmonic fit lambda_i = l0 (1 + kx r cos psi + ky r sin psi).
+S = [[0.0] * 3 for _ in range(3)]
+b = [0.0] * 3
+for r in rows[1:]:
+    psi, rr, lam = math.radians(float(r[0])), float(r[1]), float(r[2])
+    a = [1.0, rr * math.cos(psi), rr * math.sin(psi)]
+    for i in range(3):
+        b[i] += a[i] * lam
+        for j in range(3):
+            S[i][j] += a[i] * a[j]
+for i in range(3):  # Gauss elimination, 3 x 3
+    for k in range(i + 1, 3):
+        f = S[k][i] / S[i][i]
+        for j in range(3):
+            S[k][j] -= f * S[i][j]
+        b[k] -= f * b[i]
+c = [0.0] * 3
+for i in (2, 1, 0):
+    c[i] = (b[i] - sum(S[i][j] * c[j] for j in range(i + 1, 3))) / S[i][i]
+kx = c[1] / c[0]
+chi = math.atan2(mu, lam_c + li)
+drees = 4 / 3 * (1 - math.cos(chi) - 1.8 * mu * mu) / math.sin(chi)
+# Measured kx = 1.9, 1.95 x Drees (README): positive and within 0.5-2.5 x Drees.
+assert kx > 0 and 0.5 * drees < kx < 2.5 * drees, (kx, drees)
+PY
+
+if $PY -c "import matplotlib" 2>/dev/null; then
+  $PY "$SRC/scripts/plot_wake.py" "$TMP/wake.csv" "$TMP/inflow.csv" -o "$TMP/fw" >/dev/null \
+    || fail "plot_wake.py exited $?"
+  [ -s "$TMP/fw_wake.png" ] && [ -s "$TMP/fw_inflow.png" ] || fail "plot_wake.py wrote no PNGs"
+else
+  echo "note: matplotlib missing, plot_wake.py not run"
+fi
+echo "free_wake: ok"
