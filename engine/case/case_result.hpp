@@ -2,6 +2,7 @@
 // Everything one case reports. Nondimensional quantities follow the seed (force m0 Omega^2 R^2,
 // moment m0 Omega^2 R^3); SI quantities carry their unit in the name.
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,9 @@ struct CaseResult {
   // (CaseOptions::wake) the tip-vortex geometry and the induced velocity at the wake steps.
   bool free_wake = false;
   inflow::WakeDiagnostics wake;
+  std::shared_ptr<const inflow::FreeWakeState> wake_state;  // the converged wake, to start others from
+  // The same in SI: tip-vortex circulation range (m^2/s) and the closest miss distance (m).
+  double wake_tip_gamma_min_m2_s = NAN, wake_tip_gamma_max_m2_s = NAN, wake_miss_distance_m = NAN;
   struct WakeSnapshot {
     int J = 0, K = 0, M = 0, blades = 0;
     std::vector<double> x, y, z;         // tip-vortex markers [j * (K + 1) + k], by R

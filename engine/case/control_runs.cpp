@@ -26,7 +26,7 @@ CaseConfig with_control(const CaseConfig& cfg, const Eigen::VectorXd& u, bool di
 }
 
 CaseStart start_from(const CaseResult& from) {
-  return CaseStart{from.trim_rad, from.trim_jacobian, from.periodic_state};
+  return CaseStart{from.trim_rad, from.trim_jacobian, from.periodic_state, from.wake_state};
 }
 
 CaseResult run_at_control(const CaseConfig& cfg, const CaseResult& from, const Eigen::VectorXd& u,

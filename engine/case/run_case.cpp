@@ -8,6 +8,7 @@
 #include "engine/actuators/afc_summary.hpp"
 #include "engine/case/trim_equations.hpp"
 #include "engine/dynamics/rotor_inflow.hpp"
+#include "engine/inflow/free_wake.hpp"
 #include "engine/inflow/inflow_model.hpp"
 #include "engine/trim/trim_solver.hpp"
 
@@ -48,6 +49,8 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
     t[5] = 0.0;
   }
   auto inflow = dynamics::make_rotor_inflow(m);
+  if (auto* wake = dynamic_cast<inflow::FreeWakeInflow*>(inflow.get()); wake && from && from->wake)
+    wake->import_state(*from->wake);
   {
     std::vector<double> start(static_cast<std::size_t>(inflow->state_size()));
     inflow->initial_state(cfg.flight.CW, start.data());
@@ -87,7 +90,11 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
     // Far from trim the periodic response need not be tight: hold it to a twentieth of the best
     // residual so far (never looser than 1e-3, never tighter than solver.periodic_tol). The
     // finite-difference steps (0.5 deg) are large enough that this noise stays below ~5 % of a column.
-    po_trim.tolerance = std::clamp(0.05 * best_norm, po.tolerance, std::max(po.tolerance, 1e-3));
+    // A free wake's blade-vortex interactions make the periodic response noisier at the same tolerance:
+    // near trim its responses are held to a tenth of solver.periodic_tol, so that the noise stays below
+    // the trim tolerance (at 1 x, the trim at mu = 0.3 with 0.5-chord cores stalled at ||R|| = 1.7e-4).
+    const double floor = inflow->has_geometry() ? 0.1 * po.tolerance : po.tolerance;
+    po_trim.tolerance = std::clamp(0.05 * best_norm, floor, std::max(po.tolerance, 1e-3));
     last = solver.solve(controls_from(tv, mu), y, po_trim);
     res.revolutions += last.revolutions;
     res.ode_steps += last.steps;
@@ -181,9 +188,10 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
       }
       const double alpha = windtunnel ? t[4] : tr.q[4];
       const inflow::GeometryStep g = inflow->relax_geometry({mu, alpha});
-      // Responses at the old geometry are no longer this rotor's.
+      // Responses at the old geometry are no longer this rotor's. The best residual is kept (at
+      // least the trim tolerance), so the next responses stay as tight as near trim.
       evaluated.clear();
-      best_norm = INFINITY;
+      best_norm = std::max(best_norm, to.tol);
       if (g.change < cfg.wake.tolerance) break;
       if (g.iterations >= cfg.wake.max_iterations) {
         wake_failure = "the free wake did not converge: its last relaxation moved the tip vortices by " +
@@ -266,6 +274,11 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
   if (const auto* wake = dynamic_cast<const inflow::FreeWakeInflow*>(inflow.get())) {
     res.free_wake = true;
     res.wake = wake->diagnostics();
+    res.wake_state = std::make_shared<const inflow::FreeWakeState>(wake->export_state());
+    const double R = cfg.rotor.radius, OR2 = cfg.rotor.omega * R * R;
+    res.wake_tip_gamma_min_m2_s = res.wake.tip_gamma_min * OR2;
+    res.wake_tip_gamma_max_m2_s = res.wake.tip_gamma_max * OR2;
+    res.wake_miss_distance_m = res.wake.miss_distance * R;
     if (opt.wake) {
       auto& w = res.wake_snapshot;
       const inflow::WakeGrid& g = wake->grid();

@@ -3,6 +3,7 @@
 // build the rotor model, trim it (propulsive or wind-tunnel) on top of the periodic response, and
 // report hub loads and power.
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct CaseStart {
   Eigen::Matrix<double, 6, 1> trim_rad;  // CaseResult::trim_deg order, radians
   Eigen::MatrixXd jacobian;              // empty: finite differences
   std::vector<double> state;             // empty: the rest state
+  // A free wake's converged geometry and circulation (CaseResult::wake_state); ignored by another
+  // inflow model or a wake of another resolution.
+  std::shared_ptr<const inflow::FreeWakeState> wake;
 };
 
 struct CaseOptions {

@@ -23,7 +23,8 @@ Airframe airframe_loads(const dynamics::RotorModel& m, double mu, const TrimVect
   return a;
 }
 
-Eigen::Matrix<double, 6, 1> propulsive_residuals(const dynamics::RotorModel& m, double mu, const TrimVector& t,
+Eigen::Matrix<double, 6, 1> propulsive_residuals(const dynamics::RotorModel& m, double mu,
+                                                 const TrimVector& t,
                                                  const Eigen::Matrix<double, 6, 1>& hub) {
   const CaseConfig& cfg = m.config;
   const Airframe a = airframe_loads(m, mu, t);

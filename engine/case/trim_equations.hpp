@@ -12,11 +12,11 @@ namespace rs::trimeq {
 using TrimVector = Eigen::Matrix<double, 6, 1>;
 
 struct Airframe {
-  double weight = 0.0;        // nondimensional (m0 Omega^2 R^2 units): C_W rho pi
+  double weight = 0.0;           // nondimensional (m0 Omega^2 R^2 units): C_W rho pi
   double airframe_weight = 0.0;  // the weight less the blades (whose weight is in the hub loads)
-  double drag = 0.0;          // fuselage drag at the flight speed (C.13), same units
-  double tail_thrust = 0.0;   // tail rotor thrust, same units
-  double tail_power_w = 0.0;  // W
+  double drag = 0.0;             // fuselage drag at the flight speed (C.13), same units
+  double tail_thrust = 0.0;      // tail rotor thrust, same units
+  double tail_power_w = 0.0;     // W
 };
 
 // Helicopter weight, fuselage drag and tail-rotor thrust for trim vector t (flight speed from mu).
@@ -24,7 +24,8 @@ Airframe airframe_loads(const dynamics::RotorModel& m, double mu, const TrimVect
 
 // The six residuals (C.15-C.20): rotor mean hub loads (frame 1, nondimensional) + weight + fuselage drag
 // + tail rotor = 0, moments about the hub centre.
-Eigen::Matrix<double, 6, 1> propulsive_residuals(const dynamics::RotorModel& m, double mu, const TrimVector& t,
+Eigen::Matrix<double, 6, 1> propulsive_residuals(const dynamics::RotorModel& m, double mu,
+                                                 const TrimVector& t,
                                                  const Eigen::Matrix<double, 6, 1>& hub_mean);
 
 // A starting point from blade-element momentum estimates of a rigid rotor.

@@ -77,6 +77,10 @@ FreeWakeInflow::FreeWakeInflow(WakeSetup setup) : setup_(std::move(setup)), grid
 }
 
 void FreeWakeInflow::initial_state(double CW, double* state) const {
+  if (imported_) {
+    std::copy(state_.begin(), state_.end(), state);
+    return;
+  }
   // Uniform circulation carrying the weight: C_T = N_b / pi int Gamma r dr (Kutta-Joukowski).
   const int J = grid_.J, M = grid_.M;
   double rdr = 0.0;
@@ -118,6 +122,10 @@ void FreeWakeInflow::update(const FlightState& flight, const double* state) {
       throw std::invalid_argument("free wake update: non-finite circulation or height");
   set_flight(flight);
   std::copy(state, state + state_size(), state_.begin());
+  if (imported_) {
+    rebuild_influence();
+    imported_ = false;
+  }
   if (!built_) {
     geo_state_ = state_;
     rebuild_structure();
@@ -340,9 +348,10 @@ GeometryStep FreeWakeInflow::relax_geometry(const FlightState& flight) {
     }
   last_change_ = counted ? std::sqrt(sum / static_cast<double>(counted)) : 0.0;
   ++iterations_;
+  ++case_iterations_;
   rebuild_influence();
   apply_influence();
-  return {last_change_, iterations_};
+  return {last_change_, case_iterations_};
 }
 
 void FreeWakeInflow::induced(double psi, std::span<const double> r, const InducedVelocity& out) const {
@@ -381,7 +390,7 @@ double FreeWakeInflow::tip_gamma(int c) const {
 WakeDiagnostics FreeWakeInflow::diagnostics() const {
   WakeDiagnostics d;
   const int J = grid_.J, K = grid_.K, M = grid_.M, nb = setup_.blades;
-  d.iterations = iterations_;
+  d.iterations = case_iterations_;
   d.last_change = last_change_;
   d.tip_gamma_min = INFINITY, d.tip_gamma_max = -INFINITY;
   for (int c = 0; c < J; ++c) {
@@ -425,6 +434,27 @@ WakeDiagnostics FreeWakeInflow::diagnostics() const {
   lattice.build(shape, 0, false);
   d.segments = static_cast<long>(lattice.size());
   return d;
+}
+
+FreeWakeState FreeWakeInflow::export_state() const {
+  return {grid_.J, grid_.K, grid_.M,      setup_.blades, state_,      geo_state_, mx_,
+          my_,     mz_,     node_height_, structure_,    iterations_, descent_};
+}
+
+bool FreeWakeInflow::import_state(const FreeWakeState& w) {
+  if (w.J != grid_.J || w.K != grid_.K || w.M != grid_.M || w.blades != setup_.blades ||
+      w.state.size() != state_.size() || w.mx.size() != mx_.size())
+    return false;
+  state_ = w.state, geo_state_ = w.geo_state;
+  mx_ = w.mx, my_ = w.my, mz_ = w.mz;
+  node_height_ = w.node_height;
+  structure_ = w.structure;
+  iterations_ = w.relaxations;
+  case_iterations_ = 0;
+  descent_ = w.descent;
+  built_ = true;
+  imported_ = true;
+  return true;
 }
 
 }  // namespace rs::inflow

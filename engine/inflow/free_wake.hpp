@@ -36,6 +36,16 @@ struct WakeDiagnostics {
   long segments = 0;                // vortex segments of all blades at one step
 };
 
+// Everything a converged wake is, to start another case from (a sweep's shared prerequisite). The
+// influence coefficients are not kept: they are rebuilt for the importing case's flight condition.
+struct FreeWakeState {
+  int J = 0, K = 0, M = 0, blades = 0;
+  std::vector<double> state, geo_state, mx, my, mz, node_height;
+  std::vector<TrailStructure> structure;
+  int relaxations = 0;  // in all, the prerequisite's included (wake.structure_iterations counts them)
+  double descent = 0.0;
+};
+
 class FreeWakeInflow final : public InflowModel {
  public:
   explicit FreeWakeInflow(WakeSetup setup);
@@ -53,6 +63,10 @@ class FreeWakeInflow final : public InflowModel {
   double lambda_induced_mean() const override { return lambda_i_mean_; }
 
   WakeDiagnostics diagnostics() const;
+  FreeWakeState export_state() const;
+  // Starts from a converged wake of the same grid (false, and nothing changed, for another grid).
+  // initial_state() then returns its circulation and heights.
+  bool import_state(const FreeWakeState& w);
   const WakeGrid& grid() const { return grid_; }
   // Tip-vortex markers [j * (K + 1) + k] (hub frame: x aft, y starboard, z up; by R) and their
   // circulation (by Omega R^2) and core radius (by R) per age.
@@ -87,7 +101,9 @@ class FreeWakeInflow final : public InflowModel {
   std::vector<double> cn_, cx_, cy_;  // influence matrices, rows j * M + i, columns c * M + i
   std::vector<double> qn_, qx_, qy_;
   bool built_ = false;
-  int iterations_ = 0;
+  bool imported_ = false;    // started from another case's wake: C is rebuilt at the next update
+  int iterations_ = 0;       // relaxations in all (an imported wake's included)
+  int case_iterations_ = 0;  // relaxations by this model
   double last_change_ = 0.0;
   double vx_ = 0, vy_ = 0, vz_ = 0, lambda_free_ = 0, lambda_i_mean_ = 0;
   double descent_ =

@@ -239,14 +239,13 @@ void print_json(const CaseConfig& cfg, const CaseResult& r, const ClosedLoopResu
                                                              : "free_wake");
   j.value("lambda_mean", r.lambda_mean);
   if (r.free_wake) {
-    const double R = cfg.rotor.radius, OR2 = cfg.rotor.omega * R * R;
     j.begin_object("wake");
     j.value("geometry_iterations", r.wake.iterations).value("last_change_over_R", r.wake.last_change);
     j.value("tolerance_over_R", cfg.wake.tolerance);
-    j.value("tip_gamma_min_m2_s", r.wake.tip_gamma_min * OR2)
-        .value("tip_gamma_max_m2_s", r.wake.tip_gamma_max * OR2);
+    j.value("tip_gamma_min_m2_s", r.wake_tip_gamma_min_m2_s)
+        .value("tip_gamma_max_m2_s", r.wake_tip_gamma_max_m2_s);
     j.value("dual_peak_steps", r.wake.dual_peak_steps);
-    j.value("miss_distance_m", r.wake.miss_distance * R).value("miss_distance_over_R", r.wake.miss_distance);
+    j.value("miss_distance_m", r.wake_miss_distance_m).value("miss_distance_over_R", r.wake.miss_distance);
     j.value("miss_psi_deg", r.wake.miss_psi * 180.0 / std::numbers::pi).value("miss_r_over_R", r.wake.miss_r);
     j.value("segments", r.wake.segments);
     j.end_object();

@@ -1,6 +1,7 @@
 #include "sweeps/runner/baseline_schema.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <set>
 
@@ -27,6 +28,14 @@ std::vector<std::string> axis_dim_names(const sweep::Plan& plan) {
     names.push_back(f);
   }
   return names;
+}
+
+// Whether any case of the plan can run the free wake (its base, or an axis over inflow.model).
+bool uses_free_wake(const sweep::Plan& plan) {
+  if (plan.base.inflow.model == InflowModel::free_wake) return true;
+  for (const auto& a : plan.spec.axes)
+    if (a.key == "inflow.model") return true;
+  return false;
 }
 
 }  // namespace
@@ -86,6 +95,29 @@ cube::Schema baseline_schema(const sweep::Plan& plan) {
            (a.microflap_table.empty() ? std::string("built-in ESTIMATE (physics-defaults.md)")
                                       : a.microflap_table)});
   s.attributes.push_back({"sweep_name", plan.spec.name});
+  s.attributes.push_back({"inflow_model", plan.base.inflow.model == InflowModel::uniform  ? "uniform"
+                                          : plan.base.inflow.model == InflowModel::linear ? "linear"
+                                                                                          : "free_wake"});
+  if (uses_free_wake(plan)) {
+    // The free wake's diagnostics per case (NaN for a case without one, or one that failed).
+    using T = cube::Variable::Type;
+    add_case_variable(s, "wake_iterations", {}, "1", "free wake: geometry relaxations", T::f64);
+    add_case_variable(
+        s, "wake_last_change", {}, "R",
+        "free wake: RMS change of the tip-vortex markers over the disk in the last relaxation, by R", T::f64);
+    add_case_variable(s, "wake_tip_gamma_min", {}, "m^2/s", "free wake: smallest tip-vortex circulation",
+                      T::f64);
+    add_case_variable(s, "wake_tip_gamma_max", {}, "m^2/s", "free wake: largest tip-vortex circulation",
+                      T::f64);
+    add_case_variable(s, "wake_dual_peak_steps", {}, "1", "free wake: wake steps with the dual-peak model",
+                      T::f64);
+    add_case_variable(s, "wake_miss_distance", {}, "m",
+                      "free wake: closest approach of a tip vortex to the reference blade", T::f64);
+    add_case_variable(s, "wake_miss_psi", {}, "deg", "free wake: blade azimuth of the closest approach",
+                      T::f64);
+    add_case_variable(s, "wake_miss_r", {}, "R", "free wake: station radius of the closest approach, by R",
+                      T::f64);
+  }
   s.attributes.push_back(
       {"trim_variable_note", "theta0 is the collective at 0.75 R; all trim angles in degrees"});
   return s;
@@ -128,6 +160,18 @@ CaseRecord baseline_record(const sweep::Plan& plan, const sweep::CasePoint& p, i
   rec.numeric.push_back({"rotor_power_kw", {val(r ? r->power_kw : nan)}});
   rec.numeric.push_back({"trim", trim});
   rec.numeric.push_back({"lambda_mean", {val(r ? r->lambda_mean : nan)}});
+  if (uses_free_wake(plan)) {
+    const bool w = ok && r->free_wake;
+    auto wv = [&](double v) { return w ? v : nan; };
+    rec.numeric.push_back({"wake_iterations", {wv(r ? r->wake.iterations : 0)}});
+    rec.numeric.push_back({"wake_last_change", {wv(r ? r->wake.last_change : 0)}});
+    rec.numeric.push_back({"wake_tip_gamma_min", {wv(r ? r->wake_tip_gamma_min_m2_s : 0)}});
+    rec.numeric.push_back({"wake_tip_gamma_max", {wv(r ? r->wake_tip_gamma_max_m2_s : 0)}});
+    rec.numeric.push_back({"wake_dual_peak_steps", {wv(r ? r->wake.dual_peak_steps : 0)}});
+    rec.numeric.push_back({"wake_miss_distance", {wv(r ? r->wake_miss_distance_m : 0)}});
+    rec.numeric.push_back({"wake_miss_psi", {wv(r ? r->wake.miss_psi * 180.0 / std::numbers::pi : 0)}});
+    rec.numeric.push_back({"wake_miss_r", {wv(r ? r->wake.miss_r : 0)}});
+  }
   rec.numeric.push_back({"revolutions", {r ? static_cast<double>(r->revolutions) : 0.0}});
   rec.numeric.push_back({"wall_time_s", {wall_time_s}});
   rec.numeric.push_back({"case_id", {static_cast<double>(p.case_id)}});

@@ -75,7 +75,8 @@ Outcome compute_case(const sweep::Plan& plan, std::size_t case_id, const std::sh
     return o;
   } else if (p->error.empty()) {
     o.start = kStartFromPrerequisite;
-    opt.start = CaseStart{p->result->trim_rad, p->result->trim_jacobian, p->result->periodic_state};
+    opt.start = CaseStart{p->result->trim_rad, p->result->trim_jacobian, p->result->periodic_state,
+                          p->result->wake_state};
     opt.hold_trim = open_loop && !plan.spec.retrim;
   } else if (open_loop) {
     o.start = kStartPrerequisiteFailed;

@@ -33,7 +33,8 @@ RunOutcome compute_sensitivity_run(std::size_t case_id, const Prerequisite& p, s
   try {
     validate(cfg);
     CaseOptions opt;
-    opt.start = CaseStart{p.result->trim_rad, p.result->trim_jacobian, p.result->periodic_state};
+    opt.start = CaseStart{p.result->trim_rad, p.result->trim_jacobian, p.result->periodic_state,
+                          p.result->wake_state};
     opt.hold_trim = true;
     opt.tables = tables;
     const CaseResult r = run_case(cfg, opt);

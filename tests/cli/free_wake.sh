@@ -82,6 +82,58 @@ drees = 4 / 3 * (1 - math.cos(chi) - 1.8 * mu * mu) / math.sin(chi)
 assert kx > 0 and 0.5 * drees < kx < 2.5 * drees, (kx, drees)
 PY
 
+# An open-loop sweep: its actuated cases start from the baseline's converged wake (shared
+# prerequisite), the cube records the inflow model and the wake's diagnostics per case, and one thread
+# gives the same bits as two (a coarse wake keeps it short).
+for th in 1 2; do
+  cat >"$TMP/fw$th.toml" <<TOML
+[sweep]
+name = "fw"
+study = "open_loop"
+output = "$TMP/fw$th.h5"
+threads = $th
+[base]
+preset = "bo105"
+flight.mu = 0.3
+inflow.model = "free_wake"
+wake.azimuth_step_deg = 15
+wake.turns = 2
+actuator.kind = "afc"
+actuator.signal = "square"
+actuator.amplitude = 0.5
+[axes]
+harmonic = [4]
+phase_offset_deg = [0, 180]
+TOML
+  "$BIN" run "$TMP/fw$th.toml" >"$TMP/run$th.out" 2>&1 \
+    || fail "free-wake sweep ($th threads) exited $?: $(tail -3 "$TMP/run$th.out")"
+done
+if $PY -c "import xarray" 2>/dev/null; then
+  $PY - "$TMP/fw1.h5" "$TMP/fw2.h5" <<'PY' || fail "free-wake cube"
+import sys
+import numpy as np, xarray as xr
+ds, two = xr.open_dataset(sys.argv[1]), xr.open_dataset(sys.argv[2])
+assert ds.attrs["inflow_model"] == "free_wake", ds.attrs
+for v, u in (("wake_iterations", "1"), ("wake_last_change", "R"), ("wake_tip_gamma_min", "m^2/s"),
+             ("wake_tip_gamma_max", "m^2/s"), ("wake_dual_peak_steps", "1"), ("wake_miss_distance", "m"),
+             ("wake_miss_psi", "deg"), ("wake_miss_r", "R")):
+    assert ds[v].attrs["units"] == u and ds[v].attrs["long_name"], v
+    assert np.all(np.isfinite(ds[v].values)), (v, ds[v].values)
+assert np.all(ds["case_status"].values == 0)
+assert np.all(ds["wake_last_change"].values < 5e-3)
+# Started from the baseline's wake, an actuated case needs few relaxations of its own.
+assert np.all(ds["wake_iterations"].values <= 8), ds["wake_iterations"].values
+for v in ds.data_vars:
+    if v == "wall_time_s":
+        continue
+    a, b = ds[v].values, two[v].values
+    same = np.array_equal(a.view(np.uint8), b.view(np.uint8)) if a.dtype.kind == "f" else np.array_equal(a, b)
+    assert same, v + " differs between 1 and 2 threads"
+PY
+else
+  echo "note: xarray missing, the free-wake cube was not read back"
+fi
+
 if $PY -c "import matplotlib" 2>/dev/null; then
   $PY "$SRC/scripts/plot_wake.py" "$TMP/wake.csv" "$TMP/inflow.csv" -o "$TMP/fw" >/dev/null \
     || fail "plot_wake.py exited $?"
