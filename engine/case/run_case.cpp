@@ -159,6 +159,7 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
   trim::TrimResult tr;
   std::string wake_failure;
   Eigen::MatrixXd J_wake;
+  int trim_counts[3] = {0, 0, 0};  // over every trim of the wake's outer loop
   try {
     for (;;) {
       if (hold) {
@@ -171,14 +172,20 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
             tv.head<3>() = q0;
           else
             tv = q0;
+          // As tight as near trim (best_norm is set only by the trim's residuals).
+          best_norm = std::min(best_norm, to.tol);
           if (!periodic(tv)) {
             tr.converged = false;
-            tr.message = "no periodic response at the held controls";
+            tr.message = "no periodic response at the held controls (" + failure + ")";
+          } else {
+            y_best = y;
           }
-          y_best = y;
         }
       } else {
         tr = trim::solve_trim(prob, q0, to, J0);
+        trim_counts[0] += tr.iterations;
+        trim_counts[1] += tr.jacobian_evaluations;
+        trim_counts[2] += tr.residual_evaluations;
       }
       if (!inflow->has_geometry() || !tr.converged) break;
       q0 = tr.q;
@@ -206,9 +213,9 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
     res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return res;
   }
-  res.trim_iterations = tr.iterations;
-  res.trim_jacobian_evaluations = tr.jacobian_evaluations;
-  res.trim_residual_evaluations = tr.residual_evaluations;
+  res.trim_iterations = hold ? tr.iterations : trim_counts[0];
+  res.trim_jacobian_evaluations = hold ? tr.jacobian_evaluations : trim_counts[1];
+  res.trim_residual_evaluations = hold ? tr.residual_evaluations : trim_counts[2];
   res.trim_residual = tr.residual;
   res.trim_residual_norm = tr.residual_norm;
   if (windtunnel)
@@ -225,9 +232,10 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
   res.rhs_evaluations += last.rhs_evaluations;
   res.periodic_change = last.last_change;
 
-  if (hold) {
+  if (hold || inflow->has_geometry()) {
     // The residual of the held controls against this case's response: how far the actuation moved
-    // the rotor off trim.
+    // the rotor off trim. For a free wake, the residual at its final geometry (the trim's own is from
+    // before the last relaxation).
     if (windtunnel) {
       tr.residual.resize(3);
       tr.residual << (last.CT - cfg.flight.CW) / cfg.flight.CW, last.tip_flap_1c, last.tip_flap_1s;
@@ -241,6 +249,8 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
   res.converged = tr.converged && last.converged && wake_failure.empty();
   if (!wake_failure.empty())
     res.reason = wake_failure;
+  else if (!tr.converged && hold)
+    res.reason = tr.message;
   else if (!tr.converged)
     res.reason = "trim did not converge: " + tr.message + (failure.empty() ? "" : " (" + failure + ")");
   else if (!last.converged)

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -77,7 +78,9 @@ FreeWakeInflow::FreeWakeInflow(WakeSetup setup) : setup_(std::move(setup)), grid
 }
 
 void FreeWakeInflow::initial_state(double CW, double* state) const {
-  if (imported_) {
+  // Once built (updated, or imported from another case), the state is the one it was built from: a
+  // periodic solver constructed after the first update starts from it.
+  if (built_) {
     std::copy(state_.begin(), state_.end(), state);
     return;
   }
@@ -369,6 +372,7 @@ void FreeWakeInflow::induced(double psi, std::span<const double> r, const Induce
   const double w2 = -1.5 * t3 + 2.0 * t2 + 0.5 * t, w3 = 0.5 * t3 - 0.5 * t2;
   const double d0 = (-1.5 * t2 + 2.0 * t - 0.5) / h, d1 = (4.5 * t2 - 5.0 * t) / h;
   const double d2 = (-4.5 * t2 + 4.0 * t + 0.5) / h, d3 = (1.5 * t2 - t) / h;
+  assert(r.size() == static_cast<std::size_t>(M));  // the stations the wake was set up with
   const std::size_t n = std::min<std::size_t>(r.size(), M);
   auto eval = [&](const std::vector<double>& q, double* v, double* dv) {
     for (std::size_t i = 0; i < n; ++i) {

@@ -65,7 +65,9 @@ class FreeWakeInflow final : public InflowModel {
   WakeDiagnostics diagnostics() const;
   FreeWakeState export_state() const;
   // Starts from a converged wake of the same grid (false, and nothing changed, for another grid).
-  // initial_state() then returns its circulation and heights.
+  // initial_state() then returns its circulation and heights. Its relaxations count towards
+  // wake.structure_iterations: a case started from a converged wake keeps its trailed structure
+  // (peak stations, release radii) and relaxes only the geometry and strengths.
   bool import_state(const FreeWakeState& w);
   const WakeGrid& grid() const { return grid_; }
   // Tip-vortex markers [j * (K + 1) + k] (hub frame: x aft, y starboard, z up; by R) and their

@@ -69,7 +69,7 @@ void trail_structure(std::span<const double> edges, std::span<const double> g, d
 
 void move_release(std::span<const double> edges, double tip, TrailStructure& s) {
   const int M = static_cast<int>(s.node.size()) - 1;
-  const double lo = s.node[s.mid] + 1e-3 * (edges[M] - edges[0]);
+  const double lo = std::min(s.node[s.mid] + 1e-3 * (edges[M] - edges[0]), edges[M]);
   s.node[M] = std::clamp(tip, lo, edges[M]);
   spread(edges, s.node, s.mid, M);
 }

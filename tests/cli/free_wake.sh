@@ -108,7 +108,8 @@ TOML
   "$BIN" run "$TMP/fw$th.toml" >"$TMP/run$th.out" 2>&1 \
     || fail "free-wake sweep ($th threads) exited $?: $(tail -3 "$TMP/run$th.out")"
 done
-if $PY -c "import xarray" 2>/dev/null; then
+$PY -c "import xarray" 2>/dev/null || fail "python3-xarray is needed to read the free-wake cube (scripts/setup installs it)"
+{
   $PY - "$TMP/fw1.h5" "$TMP/fw2.h5" <<'PY' || fail "free-wake cube"
 import sys
 import numpy as np, xarray as xr
@@ -130,9 +131,7 @@ for v in ds.data_vars:
     same = np.array_equal(a.view(np.uint8), b.view(np.uint8)) if a.dtype.kind == "f" else np.array_equal(a, b)
     assert same, v + " differs between 1 and 2 threads"
 PY
-else
-  echo "note: xarray missing, the free-wake cube was not read back"
-fi
+}
 
 if $PY -c "import matplotlib" 2>/dev/null; then
   $PY "$SRC/scripts/plot_wake.py" "$TMP/wake.csv" "$TMP/inflow.csv" -o "$TMP/fw" >/dev/null \

@@ -14,6 +14,7 @@
 #include "engine/inflow/free_wake.hpp"
 #include "engine/inflow/wake_lattice.hpp"
 #include "engine/inflow/wake_structure.hpp"
+#include "kernels/biot_savart.hpp"
 
 namespace {
 
@@ -184,6 +185,63 @@ TEST(HoverWake, MatchesMomentumTheoryAndLandgrebe) {
   wake.induced(psi + h, stations, {hi.data(), d.data(), x.data(), xr.data(), y.data(), yr.data()});
   wake.induced(psi - h, stations, {lo.data(), d.data(), x.data(), xr.data(), y.data(), yr.data()});
   for (int i = 0; i < M; ++i) EXPECT_NEAR(nr[i], (hi[i] - lo[i]) / (2 * h), 1e-7);
+}
+
+// Seed 4.34 assembled (influence coefficients, their columns and signs, the matrix-vector product)
+// against the direct Biot-Savart sum of the same segments with their strengths (the scalar reference
+// kernel), at forward flight with a circulation that varies over the disk and a relaxed geometry.
+TEST(FreeWake, InfluenceCoefficientsEqualTheDirectSum) {
+  WakeSetup s = bo105_setup(0.5);
+  s.wake.turns = 2;
+  FreeWakeInflow w(s);
+  const int J = w.grid().J, K = w.grid().K, M = w.grid().M;
+  std::vector<double> st(w.state_size());
+  w.initial_state(0.005, st.data());
+  for (int n = 0; n < J * M; ++n) st[n] *= 1.0 + 0.4 * std::sin(0.37 * n) + 0.2 * std::cos(0.05 * n);
+  for (int n = J * M; n < 2 * J * M; ++n) st[n] += 0.01 * std::sin(0.11 * n);
+  const FlightState flight{0.3, 0.08};
+  w.update(flight, st.data());
+  w.relax_geometry(flight);
+  w.relax_geometry(flight);
+  const FreeWakeState e = w.export_state();
+  const WakeGrid g = w.grid();
+  std::vector<double> core(K);
+  for (int k = 0; k < K; ++k) core[k] = w.tip_core(k);
+  const WakeShape shape{&g,
+                        s.blades,
+                        e.structure,
+                        e.node_height,
+                        e.mx,
+                        e.my,
+                        e.mz,
+                        0.3,
+                        0.0,
+                        -0.3 * std::tan(0.08),
+                        e.descent,
+                        core,
+                        s.wake.sheet_core_chords * s.chord};
+  const std::span<const double> gamma = std::span<const double>(e.state).first(J * M);
+  double scale = 0.0;
+  for (double v : w.normal()) scale = std::max(scale, std::abs(v));
+  for (int j : {0, 5, 17, 30}) {
+    WakeLattice lattice;
+    lattice.build(shape, j, true);
+    lattice.strengths(gamma);
+    std::vector<double> px(M), py(M), pz(M), u(M, 0.0), v(M, 0.0), wz(M, 0.0);
+    for (int i = 0; i < M; ++i) {
+      px[i] = s.stations[i] * std::cos(j * g.step);
+      py[i] = s.stations[i] * std::sin(j * g.step);
+      pz[i] = e.geo_state[J * M + j * M + i];
+    }
+    rs::kernels::induced_velocity_scalar(rs::kernels::VortexCore::vatistas, lattice.segments(),
+                                         {static_cast<std::size_t>(M), px.data(), py.data(), pz.data()},
+                                         {u.data(), v.data(), wz.data()});
+    for (int i = 0; i < M; ++i) {
+      EXPECT_NEAR(w.normal()[j * M + i], -wz[i], 1e-11 * scale) << j << " " << i;
+      EXPECT_NEAR(w.inplane_x()[j * M + i], u[i], 1e-11 * scale) << j << " " << i;
+      EXPECT_NEAR(w.inplane_y()[j * M + i], v[i], 1e-11 * scale) << j << " " << i;
+    }
+  }
 }
 
 // A case is a pure function of its configuration: the steps are split over threads, each writes its
