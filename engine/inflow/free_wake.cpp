@@ -202,19 +202,7 @@ void FreeWakeInflow::initial_geometry() {
 void FreeWakeInflow::rebuild_influence() {
   const int J = grid_.J, M = grid_.M;
   const std::size_t nc = static_cast<std::size_t>(J) * M;
-  const WakeShape shape{&grid_,
-                        setup_.blades,
-                        structure_,
-                        node_height_,
-                        mx_,
-                        my_,
-                        mz_,
-                        vx_,
-                        vy_,
-                        vz_,
-                        descent_,
-                        tip_core_,
-                        setup_.wake.sheet_core_chords * setup_.chord};
+  const WakeShape shape = current_shape();
   const kernels::VortexCore core = kernel_core(setup_.wake.core);
   for_each_step(J, [&](int j) {
     WakeLattice lattice;
@@ -269,6 +257,22 @@ void FreeWakeInflow::apply_influence() {
   lambda_i_mean_ = num / den;
 }
 
+WakeShape FreeWakeInflow::current_shape() const {
+  return {&grid_,
+          setup_.blades,
+          structure_,
+          node_height_,
+          mx_,
+          my_,
+          mz_,
+          vx_,
+          vy_,
+          vz_,
+          descent_,
+          tip_core_,
+          setup_.wake.sheet_core_chords * setup_.chord};
+}
+
 GeometryStep FreeWakeInflow::relax_geometry(const FlightState& flight) {
   if (!built_) throw std::logic_error("free wake: relax_geometry before the first update");
   set_flight(flight);
@@ -289,19 +293,7 @@ GeometryStep FreeWakeInflow::relax_geometry(const FlightState& flight) {
   const int J = grid_.J, K = grid_.K;
   const std::size_t nm = static_cast<std::size_t>(J) * (K + 1);
   std::vector<double> ux(nm), uy(nm), uz(nm);
-  const WakeShape shape{&grid_,
-                        setup_.blades,
-                        structure_,
-                        node_height_,
-                        mx_,
-                        my_,
-                        mz_,
-                        vx_,
-                        vy_,
-                        vz_,
-                        descent_,
-                        tip_core_,
-                        setup_.wake.sheet_core_chords * setup_.chord};
+  const WakeShape shape = current_shape();
   const kernels::VortexCore core = kernel_core(setup_.wake.core);
   for_each_step(J, [&](int j) {
     WakeLattice lattice;
@@ -422,19 +414,7 @@ WakeDiagnostics FreeWakeInflow::diagnostics() const {
     }
   }
   WakeLattice lattice;
-  const WakeShape shape{&grid_,
-                        nb,
-                        structure_,
-                        node_height_,
-                        mx_,
-                        my_,
-                        mz_,
-                        vx_,
-                        vy_,
-                        vz_,
-                        descent_,
-                        tip_core_,
-                        setup_.wake.sheet_core_chords * setup_.chord};
+  const WakeShape shape = current_shape();
   lattice.build(shape, 0, false);
   d.segments = static_cast<long>(lattice.size());
   return d;

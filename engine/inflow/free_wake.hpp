@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "engine/inflow/inflow_model.hpp"
+#include "engine/inflow/wake_lattice.hpp"
 #include "engine/inflow/wake_setup.hpp"
 #include "engine/inflow/wake_structure.hpp"
 
@@ -87,6 +88,7 @@ class FreeWakeInflow final : public InflowModel {
   void set_flight(const FlightState& f);
   void rebuild_structure();
   void rebuild_heights();
+  WakeShape current_shape() const;  // the lattice's view of the current geometry and flight
   void initial_geometry();
   void rebuild_influence();
   void apply_influence();
