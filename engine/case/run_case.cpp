@@ -16,6 +16,8 @@ namespace rs {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
+// How much looser than solver.trim_tol the trims between free-wake relaxations may be (run_case).
+constexpr double kWakeTrimLooseness = 10.0;
 
 dynamics::Controls controls_from(const trimeq::TrimVector& t, double mu) {
   dynamics::Controls c;
@@ -153,13 +155,17 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
   // A free wake's geometry is held during every periodic solve and relaxed between trims (seed
   // §4.2.3, as AVINOR couples its wake): trim at the current geometry, relax it once with the
   // circulation of the trimmed response, trim again from there (the previous trim vector and
-  // Jacobian; usually one residual evaluation), until one relaxation moves the tip vortices by less
-  // than wake.tolerance. Held controls (an open-loop study) alternate one periodic solve and one
-  // relaxation the same way.
+  // Jacobian; usually two residual evaluations), until one relaxation moves the tip vortices by less
+  // than wake.tolerance; then trim once more at the converged geometry. The trims in between are held
+  // to a tolerance that follows the geometry's change (at most kWakeTrimLooseness x solver.trim_tol),
+  // the last one to solver.trim_tol. Held controls (an open-loop study) alternate one periodic solve
+  // and one relaxation the same way.
   trim::TrimResult tr;
   std::string wake_failure;
   Eigen::MatrixXd J_wake;
   int trim_counts[3] = {0, 0, 0};  // over every trim of the wake's outer loop
+  bool wake_converged = false;
+  double outer_tol = inflow->has_geometry() ? kWakeTrimLooseness * to.tol : to.tol;
   try {
     for (;;) {
       if (hold) {
@@ -182,12 +188,15 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
           }
         }
       } else {
-        tr = trim::solve_trim(prob, q0, to, J0);
+        trim::TrimOptions tk = to;
+        tk.tol = outer_tol;
+        tr = trim::solve_trim(prob, q0, tk, J0);
         trim_counts[0] += tr.iterations;
         trim_counts[1] += tr.jacobian_evaluations;
         trim_counts[2] += tr.residual_evaluations;
       }
       if (!inflow->has_geometry() || !tr.converged) break;
+      if (wake_converged) break;  // that was the last trim, at full tolerance, at the converged geometry
       q0 = tr.q;
       if (tr.jacobian.rows() == prob.n) {
         J_wake = tr.jacobian;
@@ -195,11 +204,18 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
       }
       const double alpha = windtunnel ? t[4] : tr.q[4];
       const inflow::GeometryStep g = inflow->relax_geometry({mu, alpha});
+      // While the geometry is still moving by more than its tolerance, a trim tighter than that
+      // motion is wasted: the trim tolerance follows the geometry's change, between
+      // kWakeTrimLooseness x solver.trim_tol far from convergence and solver.trim_tol at it.
+      wake_converged = g.change < cfg.wake.tolerance;
+      outer_tol = wake_converged
+                      ? to.tol
+                      : to.tol * std::clamp(g.change / cfg.wake.tolerance, 1.0, kWakeTrimLooseness);
       // Responses at the old geometry are no longer this rotor's. The best residual is kept (at
       // least the trim tolerance), so the next responses stay as tight as near trim.
       evaluated.clear();
-      best_norm = std::max(best_norm, to.tol);
-      if (g.change < cfg.wake.tolerance) break;
+      best_norm = std::max(best_norm, outer_tol);
+      if (wake_converged && hold) break;
       if (g.iterations >= cfg.wake.max_iterations) {
         wake_failure = "the free wake did not converge: its last relaxation moved the tip vortices by " +
                        std::to_string(g.change) +

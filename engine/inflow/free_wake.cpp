@@ -51,11 +51,33 @@ WakeGrid wake_grid(const WakeSetup& s) {
   return g;
 }
 
-FreeWakeInflow::FreeWakeInflow(WakeSetup setup) : setup_(std::move(setup)), grid_(wake_grid(setup_)) {
+static WakeSetup ascending_stations(WakeSetup s, std::vector<int>& order) {
+  // The lattice's strips run from the root cutout to the tip; the rotor model's stations are Gauss
+  // points in whatever order the quadrature gives them (tip first): the wake keeps its own ascending
+  // order and maps to the caller's at its two boundaries (state_from and induced).
+  const std::size_t M = s.stations.size();
+  if (s.station_weights.size() != M)
+    throw std::invalid_argument("free wake: one spanwise weight per station is needed");
+  order.resize(M);
+  for (std::size_t i = 0; i < M; ++i) order[i] = static_cast<int>(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return s.stations[a] < s.stations[b]; });
+  WakeSetup sorted = s;
+  for (std::size_t i = 0; i < M; ++i) {
+    sorted.stations[i] = s.stations[order[i]];
+    sorted.station_weights[i] = s.station_weights[order[i]];
+    if (i > 0 && !(sorted.stations[i] > sorted.stations[i - 1]))
+      throw std::invalid_argument("free wake: two aerodynamic stations at the same radius");
+  }
+  if (M > 0 && !(sorted.stations[0] > s.root_cutout && sorted.stations[M - 1] < 1.0))
+    throw std::invalid_argument("free wake: the stations must lie between the root cutout and the tip");
+  return sorted;
+}
+
+FreeWakeInflow::FreeWakeInflow(WakeSetup setup)
+    : setup_(ascending_stations(std::move(setup), order_)), grid_(wake_grid(setup_)) {
   const int J = grid_.J, K = grid_.K, M = grid_.M;
-  if (M < 2 || setup_.station_weights.size() != setup_.stations.size() || J % setup_.blades != 0 || K < 2)
-    throw std::invalid_argument(
-        "free wake: needs >= 2 stations with weights and 360 / step a multiple of the blades");
+  if (M < 2 || J % setup_.blades != 0 || K < 2)
+    throw std::invalid_argument("free wake: needs >= 2 stations and 360 / step a multiple of the blades");
   const auto& r = setup_.stations;
   edges_.resize(M + 1);
   edges_[0] = setup_.root_cutout;
@@ -75,6 +97,7 @@ FreeWakeInflow::FreeWakeInflow(WakeSetup setup) : setup_(std::move(setup)), grid
   const std::size_t nc = static_cast<std::size_t>(J) * M;
   cn_.assign(nc * nc, 0.0), cx_.assign(nc * nc, 0.0), cy_.assign(nc * nc, 0.0);
   qn_.assign(nc, 0.0), qx_.assign(nc, 0.0), qy_.assign(nc, 0.0);
+  fourier_.assign(static_cast<std::size_t>(3) * (J / 2 + 1) * 2 * M, 0.0);
 }
 
 void FreeWakeInflow::initial_state(double CW, double* state) const {
@@ -105,7 +128,7 @@ void FreeWakeInflow::state_from(const RevolutionRecord& rec, double* state) cons
   const int stride = rec.samples / J;
   for (int j = 0; j < J; ++j)
     for (int i = 0; i < M; ++i) {
-      const std::size_t o = static_cast<std::size_t>(j * stride) * M + i;
+      const std::size_t o = static_cast<std::size_t>(j * stride) * M + order_[i];
       state[j * M + i] = rec.circulation[o];
       state[J * M + j * M + i] = rec.height[o];
     }
@@ -255,6 +278,31 @@ void FreeWakeInflow::apply_influence() {
       den += a;
     }
   lambda_i_mean_ = num / den;
+  fit_fourier();
+}
+
+void FreeWakeInflow::fit_fourier() {
+  // q(psi) = sum_h a_h cos(h psi) + b_h sin(h psi), h = 0 ... J/2, through the J wake steps (the
+  // discrete Fourier transform; the J/2 harmonic has its cosine only, at half weight).
+  const int J = grid_.J, M = grid_.M, H = J / 2;
+  std::fill(fourier_.begin(), fourier_.end(), 0.0);
+  const std::vector<double>* q[3] = {&qn_, &qx_, &qy_};
+  for (int h = 0; h <= H; ++h) {
+    const double weight = (h == 0 || 2 * h == J) ? 1.0 / J : 2.0 / J;
+    for (int j = 0; j < J; ++j) {
+      const double angle = kTwoPi * static_cast<double>((h * j) % J) / J;
+      const double cs = weight * std::cos(angle), sn = 2 * h == J ? 0.0 : weight * std::sin(angle);
+      for (int c = 0; c < 3; ++c) {
+        double* a = fourier_.data() + (static_cast<std::size_t>(c) * (H + 1) + h) * 2 * M;
+        double* b = a + M;
+        const double* qj = q[c]->data() + static_cast<std::size_t>(j) * M;
+        for (int i = 0; i < M; ++i) {  // stored in the caller's station order, as induced() writes
+          a[order_[i]] += cs * qj[i];
+          b[order_[i]] += sn * qj[i];
+        }
+      }
+    }
+  }
 }
 
 WakeShape FreeWakeInflow::current_shape() const {
@@ -281,11 +329,10 @@ GeometryStep FreeWakeInflow::relax_geometry(const FlightState& flight) {
   // trailed centroid) can jump between trims, and a release point that jumps moves the whole vortex.
   for (std::size_t n = 0; n < geo_state_.size(); ++n)
     geo_state_[n] += setup_.wake.relaxation * (state_[n] - geo_state_[n]);
-  // The trailed structure follows the circulation for the first wake.structure_iterations
-  // relaxations and is then held (only the blade heights follow): rebuilt every time, the peak
-  // station moves with the circulation from one trim to the next, the release point with it, and the
-  // coupled iteration at mu = 0.3 kept changing the geometry by 0.03-0.1 R instead of converging.
-  if (iterations_ < setup_.wake.structure_iterations)
+  // The trailed structure follows the circulation until a relaxation changes the geometry by less
+  // than wake.structure_tolerance (at most wake.structure_iterations relaxations), and is then held;
+  // only the blade heights follow.
+  if (!structure_held_ && iterations_ < setup_.wake.structure_iterations)
     rebuild_structure();
   else
     rebuild_heights();
@@ -342,6 +389,7 @@ GeometryStep FreeWakeInflow::relax_geometry(const FlightState& flight) {
       mx_[n] += w * dx, my_[n] += w * dy, mz_[n] += w * dz;
     }
   last_change_ = counted ? std::sqrt(sum / static_cast<double>(counted)) : 0.0;
+  if (last_change_ < setup_.wake.structure_tolerance) structure_held_ = true;
   ++iterations_;
   ++case_iterations_;
   rebuild_influence();
@@ -350,32 +398,34 @@ GeometryStep FreeWakeInflow::relax_geometry(const FlightState& flight) {
 }
 
 void FreeWakeInflow::induced(double psi, std::span<const double> r, const InducedVelocity& out) const {
-  // Periodic cubic Hermite (Catmull-Rom) through the wake steps: C1 in psi, with its exact rate.
-  const int J = grid_.J, M = grid_.M;
-  const double h = grid_.step;
-  double x = psi / h;
-  x -= J * std::floor(x / J);
-  int j1 = static_cast<int>(x);
-  if (j1 >= J) j1 = J - 1;
-  const double t = x - j1;
-  const int j0 = (j1 + J - 1) % J, j2 = (j1 + 1) % J, j3 = (j1 + 2) % J;
-  const double t2 = t * t, t3 = t2 * t;
-  const double w0 = -0.5 * t3 + t2 - 0.5 * t, w1 = 1.5 * t3 - 2.5 * t2 + 1.0;
-  const double w2 = -1.5 * t3 + 2.0 * t2 + 0.5 * t, w3 = 0.5 * t3 - 0.5 * t2;
-  const double d0 = (-1.5 * t2 + 2.0 * t - 0.5) / h, d1 = (4.5 * t2 - 5.0 * t) / h;
-  const double d2 = (-4.5 * t2 + 4.0 * t + 0.5) / h, d3 = (1.5 * t2 - t) / h;
+  // The trigonometric interpolant of the wake steps (fit_fourier, coefficients in the caller's station
+  // order): smooth in psi, so the integrator's step is set by the blade and not by kinks between
+  // steps, with its exact rate. cos(h psi) and sin(h psi) by the angle-addition recurrence.
+  const int M = grid_.M, H = grid_.J / 2;
   assert(r.size() == static_cast<std::size_t>(M));  // the stations the wake was set up with
-  const std::size_t n = std::min<std::size_t>(r.size(), M);
-  auto eval = [&](const std::vector<double>& q, double* v, double* dv) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const double a = q[j0 * M + i], b = q[j1 * M + i], c = q[j2 * M + i], d = q[j3 * M + i];
-      v[i] = w0 * a + w1 * b + w2 * c + w3 * d;
-      dv[i] = d0 * a + d1 * b + d2 * c + d3 * d;
+  const int n = static_cast<int>(std::min<std::size_t>(r.size(), M));
+  double* const value[3] = {out.normal, out.x, out.y};
+  double* const rate[3] = {out.normal_rate, out.x_rate, out.y_rate};
+  const double c1 = std::cos(psi), s1 = std::sin(psi);
+  for (int c = 0; c < 3; ++c) {
+    double* __restrict v = value[c];
+    double* __restrict dv = rate[c];
+    const double* __restrict base = fourier_.data() + static_cast<std::size_t>(c) * (H + 1) * 2 * M;
+    for (int i = 0; i < n; ++i) v[i] = base[i], dv[i] = 0.0;
+    double ch = 1.0, sh = 0.0;
+    for (int h = 1; h <= H; ++h) {
+      const double next = ch * c1 - sh * s1;
+      sh = sh * c1 + ch * s1;
+      ch = next;
+      const double* __restrict a = base + static_cast<std::size_t>(h) * 2 * M;
+      const double* __restrict b = a + M;
+      const double hc = h * ch, hs = h * sh;
+      for (int i = 0; i < n; ++i) {
+        v[i] += a[i] * ch + b[i] * sh;
+        dv[i] += b[i] * hc - a[i] * hs;
+      }
     }
-  };
-  eval(qn_, out.normal, out.normal_rate);
-  eval(qx_, out.x, out.x_rate);
-  eval(qy_, out.y, out.y_rate);
+  }
 }
 
 double FreeWakeInflow::tip_gamma(int c) const {
@@ -421,8 +471,11 @@ WakeDiagnostics FreeWakeInflow::diagnostics() const {
 }
 
 FreeWakeState FreeWakeInflow::export_state() const {
-  return {grid_.J, grid_.K, grid_.M,      setup_.blades, state_,      geo_state_, mx_,
-          my_,     mz_,     node_height_, structure_,    iterations_, descent_};
+  FreeWakeState w{grid_.J, grid_.K, grid_.M, setup_.blades, state_,     geo_state_,
+                  mx_,     my_,     mz_,     node_height_,  structure_, iterations_};
+  w.structure_held = structure_held_;
+  w.descent = descent_;
+  return w;
 }
 
 bool FreeWakeInflow::import_state(const FreeWakeState& w) {
@@ -434,6 +487,7 @@ bool FreeWakeInflow::import_state(const FreeWakeState& w) {
   node_height_ = w.node_height;
   structure_ = w.structure;
   iterations_ = w.relaxations;
+  structure_held_ = w.structure_held;
   case_iterations_ = 0;
   descent_ = w.descent;
   built_ = true;

@@ -8,7 +8,7 @@
 // phase-shifted for the other blades (wake_lattice.hpp), held fixed during a periodic solve.
 //  - update(): the induced velocity at the stations at every wake step is a matrix-vector product
 //    q = C Gamma with the influence coefficients of the current geometry (4.34); between steps it is
-//    interpolated in azimuth (periodic cubic Hermite, exact rate).
+//    the trigonometric interpolant of the steps (smooth, exact rate).
 //  - relax_geometry(): one relaxation of the tip vortices for the circulation of the last update.
 //    The marker velocities (free stream + every segment of every blade's wake, bound vortices
 //    included) are integrated in wake age with the five-point central difference of Bagai & Leishman
@@ -43,7 +43,8 @@ struct FreeWakeState {
   int J = 0, K = 0, M = 0, blades = 0;
   std::vector<double> state, geo_state, mx, my, mz, node_height;
   std::vector<TrailStructure> structure;
-  int relaxations = 0;  // in all, the prerequisite's included (wake.structure_iterations counts them)
+  int relaxations = 0;          // in all, the prerequisite's included (wake.structure_iterations counts them)
+  bool structure_held = false;  // the trailed structure is held (wake.structure_tolerance reached)
   double descent = 0.0;
 };
 
@@ -66,9 +67,9 @@ class FreeWakeInflow final : public InflowModel {
   WakeDiagnostics diagnostics() const;
   FreeWakeState export_state() const;
   // Starts from a converged wake of the same grid (false, and nothing changed, for another grid).
-  // initial_state() then returns its circulation and heights. Its relaxations count towards
-  // wake.structure_iterations: a case started from a converged wake keeps its trailed structure
-  // (peak stations, release radii) and relaxes only the geometry and strengths.
+  // initial_state() then returns its circulation and heights. A case started from a converged wake
+  // keeps its trailed structure (peak stations, release radii: held at wake.structure_tolerance) and
+  // relaxes only the geometry and strengths; its relaxations count towards wake.structure_iterations.
   bool import_state(const FreeWakeState& w);
   const WakeGrid& grid() const { return grid_; }
   // Tip-vortex markers [j * (K + 1) + k] (hub frame: x aft, y starboard, z up; by R) and their
@@ -92,8 +93,10 @@ class FreeWakeInflow final : public InflowModel {
   void initial_geometry();
   void rebuild_influence();
   void apply_influence();
+  void fit_fourier();
 
-  WakeSetup setup_;
+  std::vector<int> order_;  // ascending station i is the caller's station order_[i]
+  WakeSetup setup_;         // stations ascending
   WakeGrid grid_;
   std::vector<double> edges_;      // strip edges, M + 1
   std::vector<double> state_;      // Gamma [J * M], then height [J * M]
@@ -104,10 +107,12 @@ class FreeWakeInflow final : public InflowModel {
   std::vector<double> tip_core_;
   std::vector<double> cn_, cx_, cy_;  // influence matrices, rows j * M + i, columns c * M + i
   std::vector<double> qn_, qx_, qy_;
+  std::vector<double> fourier_;  // [(component * (J/2 + 1) + h) * 2 M]: a_h over stations, then b_h
   bool built_ = false;
-  bool imported_ = false;    // started from another case's wake: C is rebuilt at the next update
-  int iterations_ = 0;       // relaxations in all (an imported wake's included)
-  int case_iterations_ = 0;  // relaxations by this model
+  bool imported_ = false;        // started from another case's wake: C is rebuilt at the next update
+  bool structure_held_ = false;  // wake.structure_tolerance reached: the structure is no longer rebuilt
+  int iterations_ = 0;           // relaxations in all (an imported wake's included)
+  int case_iterations_ = 0;      // relaxations by this model
   double last_change_ = 0.0;
   double vx_ = 0, vy_ = 0, vz_ = 0, lambda_free_ = 0, lambda_i_mean_ = 0;
   double descent_ =

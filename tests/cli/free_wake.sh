@@ -36,14 +36,14 @@ assert w["geometry_iterations"] >= 1 and w["last_change_over_R"] < w["tolerance_
 assert w["segments"] > 1000 and w["miss_distance_m"] >= 0.0, w
 assert 0.0 < w["tip_gamma_min_m2_s"] <= w["tip_gamma_max_m2_s"] < 100.0, w  # single peak at mu = 0.3
 
-# Glauert: measured +12 % at mu = 0.30 (and -23 % at 0.20, +15 % at 0.35: README); tolerance 25 %.
+# Glauert: measured +5 % at mu = 0.30 (+3 % at 0.20, -13 % at 0.35: README); tolerance 15 %.
 mu, CT = d["mu"], d["CT"]
 lam_c = mu * math.tan(math.radians(d["trim"]["alpha_R_deg"]))
 li = inf["lambda_mean"] - lam_c
 g = math.sqrt(CT / 2)
 for _ in range(200):
     g = CT / (2 * math.sqrt(mu * mu + (lam_c + g) ** 2))
-assert abs(li / g - 1) < 0.25, (li, g)
+assert abs(li / g - 1) < 0.15, (li, g)
 
 rows = [r for r in csv.reader(l for l in open(sys.argv[2]) if not l.startswith("#"))]
 assert rows[0] == ["psi_deg", "age_deg", "x_m", "y_m", "z_m", "x_over_R", "y_over_R", "z_over_R",
@@ -78,7 +78,7 @@ for i in (2, 1, 0):
 kx = c[1] / c[0]
 chi = math.atan2(mu, lam_c + li)
 drees = 4 / 3 * (1 - math.cos(chi) - 1.8 * mu * mu) / math.sin(chi)
-# Measured kx = 1.9, 1.95 x Drees (README): positive and within 0.5-2.5 x Drees.
+# Measured kx = 1.55, 1.6 x Drees (README): positive and within 0.5-2.5 x Drees.
 assert kx > 0 and 0.5 * drees < kx < 2.5 * drees, (kx, drees)
 PY
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -246,6 +247,55 @@ TEST(FreeWake, InfluenceCoefficientsEqualTheDirectSum) {
 
 // A case is a pure function of its configuration: the steps are split over threads, each writes its
 // own rows, so one thread and many give the same bits.
+// The rotor model's aerodynamic stations are Gauss points, tip first. The wake's strips run from the
+// root cutout to the tip, so it must give the same answers per station for any order of the stations
+// it is handed (before this test the wake took them as ascending and built its lattice inside out).
+// Reference: the same wake built with the stations ascending.
+TEST(FreeWake, StationOrderDoesNotMatter) {
+  const WakeSetup up = bo105_setup(0.5);
+  WakeSetup down = up;
+  std::reverse(down.stations.begin(), down.stations.end());
+  std::reverse(down.station_weights.begin(), down.station_weights.end());
+  const int M = static_cast<int>(up.stations.size());
+  auto run = [&](const WakeSetup& s, bool reversed) {
+    FreeWakeInflow w(s);
+    const int J = w.grid().J;
+    // One revolution's record in the caller's station order: a circulation that rises outboard and
+    // falls to the tip, and a coned blade.
+    std::vector<double> gam(static_cast<std::size_t>(J) * M), z(gam.size());
+    for (int j = 0; j < J; ++j)
+      for (int i = 0; i < M; ++i) {
+        const double r = s.stations[i];
+        gam[j * M + i] = 0.02 * r * std::sqrt(1.0 - r * r) * (1.0 + 0.2 * std::sin(j * w.grid().step));
+        z[j * M + i] = 0.04 * r;
+      }
+    RevolutionRecord rec;
+    rec.samples = J;
+    rec.circulation = gam;
+    rec.height = z;
+    std::vector<double> st(w.state_size());
+    w.state_from(rec, st.data());
+    w.update({0.3, 0.08}, st.data());
+    w.relax_geometry({0.3, 0.08});
+    std::vector<double> n(M), nr(M), x(M), xr(M), y(M), yr(M);
+    std::vector<double> out;
+    for (double psi : {0.0, 1.0, 2.5, 4.0}) {
+      w.induced(psi, s.stations, {n.data(), nr.data(), x.data(), xr.data(), y.data(), yr.data()});
+      for (int i = 0; i < M; ++i) {
+        const int k = reversed ? M - 1 - i : i;  // the ascending station of caller's station k
+        out.push_back(n[k]), out.push_back(nr[k]), out.push_back(x[k]), out.push_back(y[k]);
+      }
+    }
+    out.insert(out.end(), w.marker_z().begin(), w.marker_z().end());
+    return out;
+  };
+  const auto a = run(up, false), b = run(down, true);
+  ASSERT_EQ(a.size(), b.size());
+  double scale = 0.0;
+  for (double v : a) scale = std::max(scale, std::abs(v));
+  for (std::size_t n = 0; n < a.size(); ++n) EXPECT_NEAR(a[n], b[n], 1e-12 * scale) << n;
+}
+
 TEST(FreeWake, SameBitsForAnyThreadCount) {
   auto run = [](int threads) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
