@@ -92,10 +92,9 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
     // Far from trim the periodic response need not be tight: hold it to a twentieth of the best
     // residual so far (never looser than 1e-3, never tighter than solver.periodic_tol). The
     // finite-difference steps (0.5 deg) are large enough that this noise stays below ~5 % of a column.
-    // A free wake's blade-vortex interactions make the periodic response noisier at the same tolerance:
-    // near trim its responses are held to a tenth of solver.periodic_tol, so that the noise stays below
-    // the trim tolerance (at 1 x, the trim at mu = 0.3 with 0.5-chord cores stalled at ||R|| = 1.7e-4).
-    const double floor = inflow->has_geometry() ? 0.1 * po.tolerance : po.tolerance;
+    // A free wake is held to the same floor: a tenth of it (what the wake with scrambled stations
+    // needed) changed the 4/rev loads at mu = 0.2 and 0.3 by < 0.1 % and cost 12-15 % more revolutions.
+    const double floor = po.tolerance;
     po_trim.tolerance = std::clamp(0.05 * best_norm, floor, std::max(po.tolerance, 1e-3));
     last = solver.solve(controls_from(tv, mu), y, po_trim);
     res.revolutions += last.revolutions;
