@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <numbers>
@@ -19,6 +20,7 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kLambOseen = 1.25643;  // alpha of the Lamb-Oseen / Squire core growth
+constexpr int kMaxHarmonics = 90;       // J / 2 at the smallest wake.azimuth_step_deg (2 deg)
 
 kernels::VortexCore kernel_core(WakeCore c) {
   return c == WakeCore::scully ? kernels::VortexCore::scully : kernels::VortexCore::vatistas;
@@ -38,20 +40,7 @@ void for_each_step(int J, F&& f) {
   tbb::this_task_arena::isolate([&] { tbb::parallel_for(0, J, [&](int j) { f(j); }); });
 }
 
-}  // namespace
-
-WakeGrid wake_grid(const WakeSetup& s) {
-  WakeGrid g;
-  g.J = static_cast<int>(std::lround(360.0 / s.wake.azimuth_step_deg));
-  g.K = g.J * s.wake.turns;
-  g.K_near =
-      std::clamp(static_cast<int>(std::lround(s.wake.near_wake_deg / s.wake.azimuth_step_deg)), 1, g.K - 1);
-  g.M = static_cast<int>(s.stations.size());
-  g.step = kTwoPi / g.J;
-  return g;
-}
-
-static WakeSetup ascending_stations(WakeSetup s, std::vector<int>& order) {
+WakeSetup ascending_stations(WakeSetup s, std::vector<int>& order) {
   // The lattice's strips run from the root cutout to the tip; the rotor model's stations are Gauss
   // points in whatever order the quadrature gives them (tip first): the wake keeps its own ascending
   // order and maps to the caller's at its two boundaries (state_from and induced).
@@ -73,11 +62,25 @@ static WakeSetup ascending_stations(WakeSetup s, std::vector<int>& order) {
   return sorted;
 }
 
+}  // namespace
+
+WakeGrid wake_grid(const WakeSetup& s) {
+  WakeGrid g;
+  g.J = static_cast<int>(std::lround(360.0 / s.wake.azimuth_step_deg));
+  g.K = g.J * s.wake.turns;
+  g.K_near =
+      std::clamp(static_cast<int>(std::lround(s.wake.near_wake_deg / s.wake.azimuth_step_deg)), 1, g.K - 1);
+  g.M = static_cast<int>(s.stations.size());
+  g.step = kTwoPi / g.J;
+  return g;
+}
+
 FreeWakeInflow::FreeWakeInflow(WakeSetup setup)
     : setup_(ascending_stations(std::move(setup), order_)), grid_(wake_grid(setup_)) {
   const int J = grid_.J, K = grid_.K, M = grid_.M;
-  if (M < 2 || J % setup_.blades != 0 || K < 2)
-    throw std::invalid_argument("free wake: needs >= 2 stations and 360 / step a multiple of the blades");
+  if (M < 2 || J % setup_.blades != 0 || K < 2 || J > 2 * kMaxHarmonics)
+    throw std::invalid_argument(
+        "free wake: needs >= 2 stations and 360 / step a multiple of the blades, step >= 2 deg");
   const auto& r = setup_.stations;
   edges_.resize(M + 1);
   edges_[0] = setup_.root_cutout;
@@ -406,22 +409,26 @@ void FreeWakeInflow::induced(double psi, std::span<const double> r, const Induce
   const int n = static_cast<int>(std::min<std::size_t>(r.size(), M));
   double* const value[3] = {out.normal, out.x, out.y};
   double* const rate[3] = {out.normal_rate, out.x_rate, out.y_rate};
+  // At most 90 harmonics (wake.azimuth_step_deg >= 2), on the stack: no allocation in the RHS.
+  std::array<double, kMaxHarmonics + 1> ch, sh;
+  assert(H <= kMaxHarmonics);
   const double c1 = std::cos(psi), s1 = std::sin(psi);
+  ch[0] = 1.0, sh[0] = 0.0;
+  for (int h = 1; h <= H; ++h) {
+    ch[h] = ch[h - 1] * c1 - sh[h - 1] * s1;
+    sh[h] = sh[h - 1] * c1 + ch[h - 1] * s1;
+  }
   for (int c = 0; c < 3; ++c) {
     double* __restrict v = value[c];
     double* __restrict dv = rate[c];
     const double* __restrict base = fourier_.data() + static_cast<std::size_t>(c) * (H + 1) * 2 * M;
     for (int i = 0; i < n; ++i) v[i] = base[i], dv[i] = 0.0;
-    double ch = 1.0, sh = 0.0;
     for (int h = 1; h <= H; ++h) {
-      const double next = ch * c1 - sh * s1;
-      sh = sh * c1 + ch * s1;
-      ch = next;
       const double* __restrict a = base + static_cast<std::size_t>(h) * 2 * M;
       const double* __restrict b = a + M;
-      const double hc = h * ch, hs = h * sh;
+      const double hc = h * ch[h], hs = h * sh[h];
       for (int i = 0; i < n; ++i) {
-        v[i] += a[i] * ch + b[i] * sh;
+        v[i] += a[i] * ch[h] + b[i] * sh[h];
         dv[i] += b[i] * hc - a[i] * hs;
       }
     }
