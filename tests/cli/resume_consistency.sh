@@ -28,6 +28,20 @@ same_as_ref() { same_cube ref.h5 "$1"; }
 leftovers() {  # $1: cube; prints what a finished run must not leave beside it
   ls -d "$1".creating "$1".reserve "$1".lock "$1".snapshot "$1".journal.rewrite 2>/dev/null
 }
+# Runs the spec into cube $1 and kills it (-9) once the cube exists and its journal holds a
+# committed case, or when the run ends, or after 60 s. A fixed delay does not do: a sanitizer build
+# can take longer than 0.3 s to create the cube.
+kill_once_committed() {
+  "$BIN" run fast.toml -o "$1" >/dev/null 2>&1 &
+  local pid=$! i
+  for i in $(seq 600); do
+    [ -f "$1" ] && [ "$(wc -l <"$1.journal" 2>/dev/null || echo 0)" -ge 2 ] && break
+    kill -0 $pid 2>/dev/null || break
+    sleep 0.1
+  done
+  kill -9 $pid 2>/dev/null
+  wait $pid 2>/dev/null
+}
 
 # Options out of range: exit 2, nothing created.
 for opt in "--retry -1" "--retry 101" "--threads 0" "--threads -1" "--threads 2147483647" \
@@ -103,11 +117,7 @@ same_as_ref n.h5 || fail "resume of a deleted cube"
 
 # An older copy of the cube: the cases it lacks are recomputed, and only those.
 rm -f o.h5* old.h5
-"$BIN" run fast.toml -o o.h5 >/dev/null 2>&1 &
-pid=$!
-sleep 0.3
-kill -9 $pid 2>/dev/null
-wait $pid 2>/dev/null
+kill_once_committed o.h5
 cp o.h5 old.h5
 "$BIN" run fast.toml -o o.h5 --resume >/dev/null 2>&1 || fail "first resume exited $?"
 cp old.h5 o.h5
@@ -132,11 +142,7 @@ cp ref.h5 nj.h5
 
 # A journal cut mid-line is read up to the cut; a corrupt whole line names the file and line.
 rm -f j.h5*
-"$BIN" run fast.toml -o j.h5 >/dev/null 2>&1 &
-pid=$!
-sleep 0.3
-kill -9 $pid 2>/dev/null
-wait $pid 2>/dev/null
+kill_once_committed j.h5
 printf '{"case_id": 19' >>j.h5.journal
 "$BIN" run fast.toml -o j.h5 --resume >/dev/null 2>j.err || fail "resume of a cut journal line exited $?: $(cat j.err)"
 same_as_ref j.h5 || fail "resume of a cut journal line"
