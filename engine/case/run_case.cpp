@@ -1,5 +1,6 @@
 #include "engine/case/run_case.hpp"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -16,8 +17,14 @@ namespace rs {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-// How much looser than solver.trim_tol the trims between free-wake relaxations may be (run_case).
+// How much looser than solver.trim_tol and solver.periodic_tol the trims and periodic responses between
+// free-wake relaxations may be (run_case).
 constexpr double kWakeTrimLooseness = 10.0;
+// Between relaxations a free-wake case takes chord steps (one response, one Newton step with the kept
+// Jacobian) while the trim residual is below this and does not grow by more than kChordGrowth from one
+// chord step to the next; otherwise it trims in full.
+constexpr double kChordResidual = 0.05;
+constexpr double kChordGrowth = 4.0;
 
 dynamics::Controls controls_from(const trimeq::TrimVector& t, double mu) {
   dynamics::Controls c;
@@ -82,6 +89,9 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
   // finite-difference column then sees one small perturbation, not the previous column's too.
   std::vector<double> y_best = y;
   double best_norm = INFINITY;
+  // Between free-wake relaxations the periodic responses are held, like the trims, to a tolerance that
+  // follows the geometry's change: at most kWakeTrimLooseness x solver.periodic_tol, then that.
+  double periodic_looseness = inflow->has_geometry() ? kWakeTrimLooseness : 1.0;
   struct TimeLimit {};
   const double limit = cfg.solver.max_case_seconds;
   auto periodic = [&](const trimeq::TrimVector& tv) {
@@ -92,9 +102,11 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
     // Far from trim the periodic response need not be tight: hold it to a twentieth of the best
     // residual so far (never looser than 1e-3, never tighter than solver.periodic_tol). The
     // finite-difference steps (0.5 deg) are large enough that this noise stays below ~5 % of a column.
-    // A free wake is held to the same floor: a tenth of it (what the wake with scrambled stations
+    // A free wake is held to the same floor once its geometry has converged, and to a floor that
+    // follows the geometry's change before: at mu = 0.30 that moves the 4/rev loads by < 0.1 % and
+    // saves 22 % of the revolutions. A tenth of the floor (what the wake with scrambled stations
     // needed) changed the 4/rev loads at mu = 0.2 and 0.3 by < 0.1 % and cost 12-15 % more revolutions.
-    const double floor = po.tolerance;
+    const double floor = po.tolerance * periodic_looseness;
     po_trim.tolerance = std::clamp(0.05 * best_norm, floor, std::max(po.tolerance, 1e-3));
     last = solver.solve(controls_from(tv, mu), y, po_trim);
     res.revolutions += last.revolutions;
@@ -157,14 +169,40 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
   // Jacobian; usually two residual evaluations), until one relaxation moves the tip vortices by less
   // than wake.tolerance; then trim once more at the converged geometry. The trims in between are held
   // to a tolerance that follows the geometry's change (at most kWakeTrimLooseness x solver.trim_tol),
-  // the last one to solver.trim_tol. Held controls (an open-loop study) alternate one periodic solve
-  // and one relaxation the same way.
+  // the last one to solver.trim_tol. While the residual a relaxation leaves is small, a chord step
+  // replaces the trim in between: one periodic response and one Newton step with the kept Jacobian,
+  // then the next relaxation. The geometry moves the residual more than a trim could hold it, so a
+  // trim's second response there bought nothing (mu = 0.30: 341 revolutions, 224 with both). Held
+  // controls (an open-loop study) alternate one periodic solve and one relaxation the same way.
   trim::TrimResult tr;
   std::string wake_failure;
   Eigen::MatrixXd J_wake;
   int trim_counts[3] = {0, 0, 0};  // over every trim of the wake's outer loop
   bool wake_converged = false;
   double outer_tol = inflow->has_geometry() ? kWakeTrimLooseness * to.tol : to.tol;
+  double chord_norm = INFINITY;  // the residual of the last chord step; infinite after a full trim
+  // One chord step from q0: true if taken (tr then holds the response's residual and the stepped
+  // controls in tr.q), false if a full trim must follow (the response failed, or its residual is too
+  // large or grew).
+  auto chord_step = [&]() {
+    Eigen::VectorXd r(prob.n);
+    const bool ok = prob.residual(q0, r);
+    trim_counts[2] += 1;
+    const double norm = ok ? r.norm() : INFINITY;
+    if (!(norm <= kChordResidual && norm <= kChordGrowth * chord_norm)) return false;
+    chord_norm = norm;
+    tr.converged = true;
+    tr.residual = r;
+    tr.residual_norm = norm;
+    tr.jacobian = J_wake;
+    tr.q = q0;
+    if (norm > outer_tol) {
+      tr.q -= to.relaxation * J_wake.partialPivLu().solve(r);
+      trim_counts[0] += 1;
+    }
+    return true;
+  };
+
   try {
     for (;;) {
       if (hold) {
@@ -186,13 +224,15 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
             y_best = y;
           }
         }
-      } else {
+      } else if (!(inflow->has_geometry() && !wake_converged && J_wake.rows() == prob.n && chord_step())) {
+        // (Propulsive trim: a failed chord step's response is reused from `evaluated`.)
         trim::TrimOptions tk = to;
         tk.tol = outer_tol;
         tr = trim::solve_trim(prob, q0, tk, J0);
         trim_counts[0] += tr.iterations;
         trim_counts[1] += tr.jacobian_evaluations;
         trim_counts[2] += tr.residual_evaluations;
+        chord_norm = INFINITY;
       }
       if (!inflow->has_geometry() || !tr.converged) break;
       if (wake_converged) break;  // that was the last trim, at full tolerance, at the converged geometry
@@ -207,6 +247,8 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
       // motion is wasted: the trim tolerance follows the geometry's change, between
       // kWakeTrimLooseness x solver.trim_tol far from convergence and solver.trim_tol at it.
       wake_converged = g.change < cfg.wake.tolerance;
+      periodic_looseness =
+          wake_converged ? 1.0 : std::clamp(g.change / cfg.wake.tolerance, 1.0, kWakeTrimLooseness);
       outer_tol = wake_converged
                       ? to.tol
                       : to.tol * std::clamp(g.change / cfg.wake.tolerance, 1.0, kWakeTrimLooseness);
