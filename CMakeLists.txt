@@ -51,13 +51,17 @@ find_package(CLI11 REQUIRED)
 set(HDF5_PREFER_PARALLEL OFF)
 find_package(HDF5 REQUIRED COMPONENTS C HL)
 
-# Version and git revision are baked in so every result can say what produced it.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE ROTORSWEEP_GIT_REV OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT ROTORSWEEP_GIT_REV)
-  set(ROTORSWEEP_GIT_REV "unknown")
-endif()
-configure_file(engine/version.hpp.in ${CMAKE_BINARY_DIR}/generated/rotorsweep/version.hpp @ONLY)
+# Version and git revision are baked in so every result can say what produced it; the revision is
+# read again at every build (cmake/git_revision.cmake), not only when CMake configures.
+set(RS_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/rotorsweep/version.hpp)
+set(RS_VERSION_ARGS -DSRC=${CMAKE_SOURCE_DIR} -DIN=${CMAKE_SOURCE_DIR}/engine/version.hpp.in
+                    -DOUT=${RS_VERSION_HEADER} -DPROJECT_VERSION=${PROJECT_VERSION})
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/generated/rotorsweep)
+execute_process(COMMAND ${CMAKE_COMMAND} ${RS_VERSION_ARGS} -P ${CMAKE_SOURCE_DIR}/cmake/git_revision.cmake)
+add_custom_target(version_header ALL
+                  COMMAND ${CMAKE_COMMAND} ${RS_VERSION_ARGS} -P ${CMAKE_SOURCE_DIR}/cmake/git_revision.cmake
+                  BYPRODUCTS ${RS_VERSION_HEADER}
+                  COMMENT "Reading the git revision")
 
 add_subdirectory(kernels)
 add_subdirectory(engine)

@@ -4,6 +4,7 @@ foreach(file ${RS_BENCH_SOURCES})
   get_filename_component(name ${file} NAME_WE)
   add_executable(${name} ${file})
   target_link_libraries(${name} PRIVATE rs_engine)
+  add_dependencies(${name} version_header)
 endforeach()
 # The cube writer alone, with the runner's baseline schema and records.
 target_link_libraries(bench_cube_writer PRIVATE rs_runner)
