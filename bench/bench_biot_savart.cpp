@@ -12,6 +12,11 @@
 // of the instruction set the kernel dispatched to (16 for AVX2, 32 for AVX-512) - the nominal clock,
 // not the boost clock, so the fraction is an upper estimate. A timing program, not a test: the results of the
 // three are compared (largest relative difference) only to show they compute the same field.
+// The FMA peak is not what bounds this kernel: each interaction takes three square roots and one
+// division (kernels/biot_savart_impl.hpp), which run on the divider, not on the FMA pipes. So the
+// program also times those four operations alone, on independent AVX2 batches (eight chains, enough
+// to hide their latency), and prints the kernel's rate against that bound: the rate no kernel with
+// these four correctly rounded operations per interaction can beat on this core.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -40,6 +45,17 @@ struct Problem {
   std::vector<int> connectivity;   // two point indices per segment
   std::vector<double> px, py, pz;  // targets
 };
+
+template <class F>
+double best_seconds(int repeat, F&& f) {
+  double best = 1e300;
+  for (int k = 0; k < repeat; ++k) {
+    const auto t0 = Clock::now();
+    f();
+    best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  return best;
+}
 
 Problem make_problem(std::size_t targets, std::size_t segments) {
   Problem p;
@@ -122,23 +138,35 @@ void olaf_style(const Problem& p, Reg reg, std::vector<double>& u, std::vector<d
   }
 }
 
+// Interactions per second if an interaction cost only its three square roots and one division, on
+// 4-lane AVX2 batches (the build's floor; kernels/simd_archs.hpp).
+double root_division_bound(int repeat, std::size_t interactions) {
+  using B = xsimd::batch<double, xsimd::fma3<xsimd::avx2>>;
+  constexpr int kChains = 8;
+  const std::size_t rounds = interactions / (B::size * kChains);
+  double sink = 0.0;
+  const double s = best_seconds(repeat, [&] {
+    B x[kChains], acc[kChains];
+    for (int c = 0; c < kChains; ++c) x[c] = B(1.0 + 0.1 * c), acc[c] = B(0.0);
+    const B step(1e-9), one(1.0);
+    for (std::size_t k = 0; k < rounds; ++k)
+      for (int c = 0; c < kChains; ++c) {
+        const B n1 = xsimd::sqrt(x[c]), n2 = xsimd::sqrt(x[c] + one), den = xsimd::sqrt(x[c] * x[c] + one);
+        acc[c] += (n1 - n2) / den;
+        x[c] += step;
+      }
+    for (int c = 0; c < kChains; ++c) sink += xsimd::hadd(acc[c]);
+  });
+  if (sink == 42.0) std::printf(" ");  // keeps the loop
+  return static_cast<double>(rounds * B::size * kChains) / s;
+}
+
 double cpu_mhz() {
   std::ifstream in("/proc/cpuinfo");
   std::string line;
   while (std::getline(in, line))
     if (line.rfind("cpu MHz", 0) == 0) return std::atof(line.c_str() + line.find(':') + 1);
   return 0.0;
-}
-
-template <class F>
-double best_seconds(int repeat, F&& f) {
-  double best = 1e300;
-  for (int k = 0; k < repeat; ++k) {
-    const auto t0 = Clock::now();
-    f();
-    best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
-  }
-  return best;
 }
 
 double max_rel_diff(const std::vector<double>& a, const std::vector<double>& b) {
@@ -183,6 +211,7 @@ int main(int argc, char** argv) {
                                        {vu.data(), vv.data(), vw.data()});
   });
   const double n = static_cast<double>(nt) * static_cast<double>(ns);
+  const double bound = root_division_bound(repeat, nt * ns);
   const double lanes = static_cast<double>(rs::kernels::kernel_lanes());
   const double mhz = cpu_mhz();
   const double peak = mhz * 1e6 * 2.0 * 2.0 * lanes;  // two FMA pipes x (multiply + add) x lanes
@@ -200,6 +229,10 @@ int main(int argc, char** argv) {
       "%.0f %% (target >= 50 %%)\n",
       gflops / 1e9, kFlopsPerInteraction, peak / 1e9, mhz, 4.0 * lanes,
       peak > 0 ? 100.0 * gflops / peak : 0.0);
+  std::printf(
+      "  bound of 3 square roots + 1 division per interaction (4-lane AVX2, those operations alone): "
+      "%.1f M interactions/s; the kernel reaches %.0f %% of it; 10x the OLAF-style loop would need %.0f %%\n",
+      bound / 1e6, 100.0 * (n / simd_s) / bound, 100.0 * 10.0 * (n / olaf_s) / bound);
   std::printf("  same field: max relative difference OLAF-style vs xsimd %.1e, scalar vs xsimd %.1e\n",
               std::max({max_rel_diff(ou, vu), max_rel_diff(ov, vv), max_rel_diff(ow, vw)}),
               std::max({max_rel_diff(ru, vu), max_rel_diff(rv, vv), max_rel_diff(rw, vw)}));
