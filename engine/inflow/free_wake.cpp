@@ -89,6 +89,7 @@ FreeWakeInflow::FreeWakeInflow(WakeSetup setup)
   state_.assign(2 * J * M, 0.0);
   structure_.resize(J);
   node_height_.assign(static_cast<std::size_t>(J) * (M + 1), 0.0);
+  edge_height_.assign(node_height_.size(), 0.0);
   const std::size_t nm = static_cast<std::size_t>(J) * (K + 1);
   mx_.assign(nm, 0.0), my_.assign(nm, 0.0), mz_.assign(nm, 0.0);
   // Squire's growth r_c^2 = r_c0^2 + 4 alpha delta nu t, t = age / Omega, at the middle of each segment.
@@ -172,7 +173,7 @@ void FreeWakeInflow::rebuild_structure() {
     const bool before = !structure_[c].node.empty();
     const double release = before ? structure_[c].node[M] : -1.0;
     trail_structure(edges_, std::span<const double>(geo_state_).subspan(c * M, M),
-                    setup_.wake.dual_peak_threshold, structure_[c], before ? structure_[c].peak : -1);
+                    setup_.wake.dual_peak_threshold, structure_[c]);
     // The release radius is relaxed too: where two maxima of the circulation compete, the peak
     // station, and with it the trailed centroid, jumps from one trim to the next.
     if (release > 0.0)
@@ -182,6 +183,7 @@ void FreeWakeInflow::rebuild_structure() {
     for (int m = 0; m <= M; ++m)
       node_height_[static_cast<std::size_t>(c) * (M + 1) + m] = at_radius(r, z, structure_[c].node[m]);
   }
+  rebuild_edge_heights();
   // The tip vortex is released where its circulation is centred (4.33: no distortion at age 0).
   for (int j = 0; j < J; ++j) {
     const double rho = structure_[j].node[M], psi = j * grid_.step;
@@ -192,7 +194,17 @@ void FreeWakeInflow::rebuild_structure() {
   }
 }
 
+void FreeWakeInflow::rebuild_edge_heights() {
+  const int J = grid_.J, M = grid_.M;
+  for (int c = 0; c < J; ++c) {
+    const double* z = geo_state_.data() + J * M + c * M;
+    for (int m = 0; m <= M; ++m)
+      edge_height_[static_cast<std::size_t>(c) * (M + 1) + m] = at_radius(setup_.stations, z, edges_[m]);
+  }
+}
+
 void FreeWakeInflow::rebuild_heights() {
+  rebuild_edge_heights();
   const int J = grid_.J, M = grid_.M;
   const std::span<const double> r = setup_.stations;
   for (int c = 0; c < J; ++c) {
@@ -321,7 +333,9 @@ WakeShape FreeWakeInflow::current_shape() const {
           vz_,
           descent_,
           tip_core_,
-          setup_.wake.sheet_core_chords * setup_.chord};
+          setup_.wake.sheet_core_chords * setup_.chord,
+          edges_,
+          edge_height_};
 }
 
 GeometryStep FreeWakeInflow::relax_geometry(const FlightState& flight) {
@@ -492,6 +506,7 @@ bool FreeWakeInflow::import_state(const FreeWakeState& w) {
   state_ = w.state, geo_state_ = w.geo_state;
   mx_ = w.mx, my_ = w.my, mz_ = w.mz;
   node_height_ = w.node_height;
+  rebuild_edge_heights();
   structure_ = w.structure;
   iterations_ = w.relaxations;
   structure_held_ = w.structure_held;

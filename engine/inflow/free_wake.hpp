@@ -72,6 +72,8 @@ class FreeWakeInflow final : public InflowModel {
   // relaxes only the geometry and strengths; its relaxations count towards wake.structure_iterations.
   bool import_state(const FreeWakeState& w);
   const WakeGrid& grid() const { return grid_; }
+  // The lattice's view of the current geometry and flight (spans into this wake's arrays).
+  WakeShape current_shape() const;
   // Tip-vortex markers [j * (K + 1) + k] (hub frame: x aft, y starboard, z up; by R) and their
   // circulation (by Omega R^2) and core radius (by R) per age.
   std::span<const double> marker_x() const { return mx_; }
@@ -89,7 +91,7 @@ class FreeWakeInflow final : public InflowModel {
   void set_flight(const FlightState& f);
   void rebuild_structure();
   void rebuild_heights();
-  WakeShape current_shape() const;  // the lattice's view of the current geometry and flight
+  void rebuild_edge_heights();
   void initial_geometry();
   void rebuild_influence();
   void apply_influence();
@@ -103,6 +105,7 @@ class FreeWakeInflow final : public InflowModel {
   std::vector<double> geo_state_;  // the same, relaxed: what the geometry and its structure are built from
   std::vector<TrailStructure> structure_;
   std::vector<double> node_height_;  // [c * (M + 1) + m]
+  std::vector<double> edge_height_;  // the blade's height at the strip edges, [c * (M + 1) + m]
   std::vector<double> mx_, my_, mz_;
   std::vector<double> tip_core_;
   std::vector<double> cn_, cx_, cy_;  // influence matrices, rows j * M + i, columns c * M + i

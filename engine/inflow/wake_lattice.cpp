@@ -58,6 +58,33 @@ void WakeLattice::build(const WakeShape& w, int j, bool skip_own_bound) {
             m < M ? col(k, m) : 0, m < M ? -1 : 0);
       }
     }
+    // Near-wake dip rings (wake_structure.hpp): behind a strip outboard of the peak whose circulation
+    // lies below the outboard envelope, a closed ring of Gamma_i - Gamma_envelope[i] between the
+    // strip's own edges, released from the blade like the sheet.
+    if (!w.edges.empty()) {
+      auto edge_node = [&](int k, int m, double* p) {
+        const int c = creation(k);
+        const double rho = w.edges[m], psi = c * h, age = k * h;
+        p[0] = rho * std::cos(psi) + w.vx * age;
+        p[1] = rho * std::sin(psi) + w.vy * age;
+        p[2] = w.edge_height[static_cast<std::size_t>(c) * (M + 1) + m] + (w.vz - w.descent) * age;
+      };
+      double qa[3], qb[3], qc[3], qd[3];
+      for (int k = 0; k < Kn; ++k) {
+        const TrailStructure& st = w.structure[creation(k)];
+        if (st.envelope.empty()) continue;
+        for (int i = st.peak + 1; i < M; ++i) {
+          if (st.envelope[i] == i) continue;
+          const int own = creation(k) * M + i, env = creation(k) * M + st.envelope[i];
+          edge_node(k, i, qa), edge_node(k, i + 1, qb), edge_node(k + 1, i + 1, qc), edge_node(k + 1, i, qd);
+          // a -> b -> c -> d -> a with +(Gamma_i - Gamma_env), as the sheet's rings run.
+          if (!(k == 0 && b == 0 && skip_own_bound)) add(qa, qb, w.sheet_core, own, 1, env, -1);
+          add(qb, qc, w.sheet_core, own, 1, env, -1);
+          add(qd, qc, w.sheet_core, own, -1, env, 1);
+          add(qa, qd, w.sheet_core, own, -1, env, 1);
+        }
+      }
+    }
     // Far wake: rings root-mid (inner) and mid-tip (outer) per age.
     auto inner = [&](int k) { return creation(k) * M + w.structure[creation(k)].src_inner; };
     auto outer = [&](int k) { return col(k, M - 1); };

@@ -8,7 +8,8 @@
 //  - Near wake (ages 0 .. K_near): a lattice of vortex rings behind the strips of the M stations
 //    (wake_structure.hpp), prescribed geometry (released from the deformed blade, convected by the
 //    free stream and a uniform descent), except the tip node, which is the free tip vortex.
-//    Its first spanwise row is the blade's bound vortex.
+//    Its first spanwise row is the blade's bound vortex. Outboard of the peak, where the circulation
+//    dips below its outboard envelope, closed dip rings between the strips' own edges carry the dip.
 //  - Far wake (ages K_near .. K): the rolled-up wake, two rings per age between the root, middle and
 //    tip trailers: the tip vortex (free), the inboard vortex of the dual-peak model (or, single peak,
 //    a zero-strength middle line), the root vortex (prescribed), and the shed vorticity between them.
@@ -38,6 +39,9 @@ struct WakeShape {
   double descent = 0.0;                 // prescribed induced descent of the near wake and root vortex
   std::span<const double> tip_core;     // core radius of a tip-vortex segment from age k to k + 1, K values
   double sheet_core = 0.0;              // core of all other segments
+  // The strip edges (M + 1) and the blade's height there per creation step [c * (M + 1) + m]: the
+  // nodes of the near wake's dip rings (wake_structure.hpp, envelope).
+  std::span<const double> edges, edge_height;
 };
 
 class WakeLattice {

@@ -31,17 +31,13 @@ void spread(std::span<const double> edges, std::vector<double>& node, int first,
 }  // namespace
 
 void trail_structure(std::span<const double> edges, std::span<const double> g, double threshold,
-                     TrailStructure& s, int previous_peak) {
+                     TrailStructure& s) {
   const int M = static_cast<int>(g.size());
   s.src.resize(M);
+  s.envelope.resize(M);
+  for (int i = 0; i < M; ++i) s.envelope[i] = i;
   s.node.assign(edges.begin(), edges.end());
-  int p = static_cast<int>(std::max_element(g.begin(), g.end()) - g.begin());
-  // Hysteresis: the previous peak station stays the peak while its circulation is within
-  // kPeakHysteresis of the maximum, so two nearly equal maxima do not trade places from one call to
-  // the next (the release radius would jump with them).
-  if (previous_peak >= 0 && previous_peak < M && g[p] > 0.0 &&
-      g[previous_peak] >= (1.0 - kPeakHysteresis) * g[p])
-    p = previous_peak;
+  const int p = static_cast<int>(std::max_element(g.begin(), g.end()) - g.begin());
   int o = -1;  // the outboard negative peak, if any
   if (p + 1 < M) {
     o = static_cast<int>(std::min_element(g.begin() + p + 1, g.end()) - g.begin());
@@ -52,7 +48,12 @@ void trail_structure(std::span<const double> edges, std::span<const double> g, d
   for (int i = 0; i < M; ++i) s.src[i] = i <= p ? i : (s.dual ? o : p);
   s.src_inner = p;
   if (!s.dual) {
-    s.node[M] = p + 1 <= M ? trailed_centroid(edges, g, p + 1, M) : edges[M];
+    // The outboard envelope (header): its trailed vorticity rolls up, the dips stay in the sheet.
+    std::vector<double> hat(g.begin(), g.end());
+    for (int i = M - 2; i > p; --i)
+      if (g[s.envelope[i + 1]] > g[i]) s.envelope[i] = s.envelope[i + 1];
+    for (int i = p + 1; i < M; ++i) hat[i] = g[s.envelope[i]];
+    s.node[M] = p + 1 <= M ? trailed_centroid(edges, hat, p + 1, M) : edges[M];
     s.mid = std::clamp(p, 1, M - 1);
     if (s.mid > p) {  // the peak at the root station: the middle node lies outboard of it
       s.node[s.mid] = edges[p] + (s.node[M] - edges[p]) * (edges[s.mid] - edges[p]) / (edges[M] - edges[p]);

@@ -10,7 +10,13 @@
 //  - single peak (Gamma >= 0 along the span, or a negative tip part too small to matter): the
 //    vorticity trailed outboard of the peak station p rolls up into the tip vortex, of strength
 //    Gamma_max = Gamma_p, released at the centroid of that trailed vorticity; g_i = Gamma_i inboard of
-//    and at the peak, Gamma_p outboard.
+//    and at the peak, Gamma_p outboard. What rolls up is the outboard envelope
+//    Gamma^(r) = max_{s >= r} Gamma(s), which falls monotonically from Gamma_p to the tip; where
+//    Gamma dips below it between two outboard maxima, the dip Gamma_i - Gamma^_i stays in the near
+//    wake as rings of their own behind those strips (envelope[i] != i). So when two nearly equal
+//    maxima trade places the wake's vorticity moves continuously, not by the depth of the dip
+//    between them: the seed's model (Figs. 4.4-4.5) is silent there, and a discontinuous choice
+//    gave the coupled iteration several fixed points ~10 % apart in the 4/rev loads.
 //  - dual peak (a negative outboard peak Gamma_O below -threshold * Gamma_I): the tip vortex carries
 //    the outboard peak Gamma_O (negative), released at the centroid of the vorticity trailed outboard
 //    of it; the vorticity trailed between the peaks (Gamma_I - Gamma_O) rolls up into an inboard vortex
@@ -26,19 +32,19 @@ struct TrailStructure {
   bool dual = false;
   int peak = 0;  // the (inboard) peak station
   int mid = 1;   // node of the far wake's middle trailer: the inboard vortex (dual), else the peak's edge
-  std::vector<int> src;      // g_i = Gamma[src[i]], i < M
+  std::vector<int> src;  // g_i = Gamma[src[i]], i < M
+  // Single peak: envelope[i] = argmax_{s >= i} Gamma_s outboard of the peak (i > p), else i. A strip
+  // with envelope[i] != i carries a near-wake dip ring of Gamma_i - Gamma_envelope[i].
+  std::vector<int> envelope;
   int src_inner = 0;         // circulation of the far wake's inner ring (root to mid)
   std::vector<double> node;  // node radii, M + 1; node[M] = tip-vortex release radius
 };
 
-// The previous peak station stays the peak while its circulation is within this fraction of the
-// maximum (trail_structure's previous_peak).
-inline constexpr double kPeakHysteresis = 0.05;
-
-// edges: M + 1 strip edges (root cutout, midpoints, tip); gamma: M station circulations;
-// previous_peak: the peak station of the last structure at this azimuth (-1: none).
+// edges: M + 1 strip edges (root cutout, midpoints, tip); gamma: M station circulations. The peak
+// is the largest circulation (the first of equal ones); no hysteresis, which made the answer depend
+// on the path.
 void trail_structure(std::span<const double> edges, std::span<const double> gamma, double dual_threshold,
-                     TrailStructure& out, int previous_peak = -1);
+                     TrailStructure& out);
 
 // Moves the tip-vortex release radius to tip (kept outboard of the middle node), spreading the nodes
 // between them again.

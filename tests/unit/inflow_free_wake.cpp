@@ -46,14 +46,14 @@ TEST(WakeStructure, SinglePeakReleasesTheTipVortexAtTheCentroidOfTheOutboardTrai
   // Trailed outboard of the peak: 1.0 at 0.6, 1.5 at 0.8, 0.5 at 1.0; centroid by hand.
   EXPECT_NEAR(s.node[4], (1.0 * 0.6 + 1.5 * 0.8 + 0.5 * 1.0) / 3.0, 1e-15);
   for (int m = 0; m < 4; ++m) EXPECT_LT(s.node[m], s.node[m + 1]);
-  // Hysteresis: a previous peak within kPeakHysteresis (5 %) of the maximum stays the peak, one
-  // further below does not.
-  const std::vector<double> two{2.9, 3.0, 1.0, 0.5};
-  trail_structure(edges, two, 0.02, s, 0);
-  EXPECT_EQ(s.peak, 0);
-  const std::vector<double> far{2.8, 3.0, 1.0, 0.5};
-  trail_structure(edges, far, 0.02, s, 0);
+  EXPECT_EQ(s.envelope, (std::vector<int>{0, 1, 2, 3}));  // falls monotonically: no dip
+  // A second maximum outboard: the outboard envelope (3, 2, 2) rolls up, trailing 1 at 0.6 and 2 at
+  // 1.0 (by hand); strip 2's dip (1 - 2) stays in the near wake (envelope[2] = 3).
+  const std::vector<double> two{1.0, 3.0, 1.0, 2.0};
+  trail_structure(edges, two, 0.02, s);
   EXPECT_EQ(s.peak, 1);
+  EXPECT_EQ(s.envelope, (std::vector<int>{0, 1, 3, 3}));
+  EXPECT_NEAR(s.node[4], (1.0 * 0.6 + 2.0 * 1.0) / 3.0, 1e-15);
 }
 
 TEST(WakeStructure, DualPeakCarriesTheOutboardPeakInTheTipVortex) {
@@ -102,8 +102,14 @@ TEST(WakeLattice, VortexLinesDoNotEnd) {
       my[o] = rho * std::sin(psi);
       mz[o] = -0.03 * k * g.step + 0.002 * std::sin(k);
     }
-  std::vector<double> core(K, 0.01);
-  const WakeShape shape{&g, s.blades, st, heights, mx, my, mz, 0.2, 0.0, -0.01, 0.03, core, 0.05};
+  std::vector<double> core(K, 0.01), edge_heights(heights.size());
+  for (std::size_t n = 0; n < edge_heights.size(); ++n) edge_heights[n] = 0.01 * std::sin(0.3 * n + 0.1);
+  int dips = 0;
+  for (const TrailStructure& t : st)
+    for (int i = 0; i < M; ++i) dips += t.envelope[i] != i;
+  EXPECT_GT(dips, 0);  // the dip rings are part of what is checked
+  const WakeShape shape{&g,  s.blades, st,   heights, mx,   my,    mz,          0.2,
+                        0.0, -0.01,    0.03, core,    0.05, edges, edge_heights};
   for (int j = 0; j < J; j += 5) {
     WakeLattice lattice;
     lattice.build(shape, j, false);
@@ -118,6 +124,87 @@ TEST(WakeLattice, VortexLinesDoNotEnd) {
     // trailers) balance too: the rings are closed everywhere.
     for (const auto& [p, b] : balance) EXPECT_NEAR(b, 0.0, 1e-12) << "step " << j;
   }
+}
+
+// The wake is a continuous function of the circulation where two outboard maxima trade places: with
+// Gamma_b = Gamma_a -/+ eps the peak station jumps from a to b, and the induced field moves by O(eps),
+// not by the depth of the dip between them. Reference: continuity (the field of the limit eps -> 0 is
+// the same from both sides). The blade is a straight line in every step (heights linear in radius),
+// so vortex lines split at other nodes along it are the same lines. Before the roll-up of the
+// outboard envelope, the dip rolled up with the peak at b and the field moved by ~10 % of its size.
+TEST(WakeLattice, FieldIsContinuousWhenTwoMaximaTradePlaces) {
+  WakeSetup s = bo105_setup();
+  s.wake.azimuth_step_deg = 30.0;
+  s.wake.turns = 1;
+  s.wake.near_wake_deg = 60.0;
+  const WakeGrid g = wake_grid(s);
+  const int J = g.J, K = g.K, M = g.M, a = 15, b = 10;
+  std::vector<double> edges(M + 1);
+  edges[0] = 0.2, edges[M] = 1.0;
+  for (int i = 1; i < M; ++i) edges[i] = 0.5 * (s.stations[i - 1] + s.stations[i]);
+  auto field = [&](double eps, int& peak) {
+    std::vector<double> gamma(J * M);
+    std::vector<TrailStructure> st(J);
+    for (int c = 0; c < J; ++c) {
+      for (int i = 0; i < M; ++i)  // maxima at stations b and a, a dip of ~30 % between them
+        gamma[c * M + i] =
+            0.01 * (1.0 + 0.1 * std::sin(c)) *
+            (std::exp(-0.5 * std::pow((i - b) / 1.5, 2)) + std::exp(-0.5 * std::pow((i - a) / 1.5, 2)) + 0.2);
+      gamma[c * M + b] = gamma[c * M + a] * (1.0 + eps);
+      trail_structure(edges, std::span<const double>(gamma).subspan(c * M, M), 0.5, st[c]);
+    }
+    peak = st[0].peak;
+    auto height = [&](int c, double r) { return 0.02 + 0.01 * r * std::cos(0.7 * c); };
+    std::vector<double> nh(J * (M + 1)), eh(J * (M + 1)), mx(J * (K + 1)), my(mx.size()), mz(mx.size());
+    for (int c = 0; c < J; ++c)
+      for (int m = 0; m <= M; ++m) {
+        nh[c * (M + 1) + m] = height(c, st[c].node[m]);
+        eh[c * (M + 1) + m] = height(c, edges[m]);
+      }
+    for (int j = 0; j < J; ++j)
+      for (int k = 0; k <= K; ++k) {
+        const int c = ((j - k) % J + J) % J;
+        const double psi = c * g.step, rho = st[c].node[M];
+        const std::size_t o = j * (K + 1) + k;
+        mx[o] = rho * std::cos(psi) + 0.2 * k * g.step;
+        my[o] = rho * std::sin(psi);
+        mz[o] = height(c, rho) - 0.03 * k * g.step;
+      }
+    std::vector<double> core(K, 0.03);
+    const WakeShape shape{&g, s.blades, st, nh, mx, my, mz, 0.2, 0.0, 0.0, 0.03, core, 0.03, edges, eh};
+    std::vector<double> out;
+    for (int j : {0, 4, 9}) {
+      WakeLattice lattice;
+      lattice.build(shape, j, false);
+      lattice.strengths(gamma);
+      std::vector<double> px, py, pz;
+      for (int i = 0; i < M; ++i)  // just above the reference blade's own lattice
+        for (double dz : {0.01, 0.05}) {
+          px.push_back(s.stations[i] * std::cos(j * g.step) - 0.03);
+          py.push_back(s.stations[i] * std::sin(j * g.step));
+          pz.push_back(height(j, s.stations[i]) + dz);
+        }
+      std::vector<double> u(px.size(), 0.0), v(u), w(u);
+      rs::kernels::induced_velocity_scalar(rs::kernels::VortexCore::vatistas, lattice.segments(),
+                                           {px.size(), px.data(), py.data(), pz.data()},
+                                           {u.data(), v.data(), w.data()});
+      out.insert(out.end(), u.begin(), u.end());
+      out.insert(out.end(), v.begin(), v.end());
+      out.insert(out.end(), w.begin(), w.end());
+    }
+    return out;
+  };
+  const double eps = 1e-9;
+  int below = -1, above = -1;
+  const std::vector<double> fa = field(-eps, below), fb = field(eps, above);
+  ASSERT_EQ(below, a);  // the peak station jumps...
+  ASSERT_EQ(above, b);
+  double scale = 0.0, diff = 0.0;
+  for (std::size_t n = 0; n < fa.size(); ++n) {
+    scale = std::max(scale, std::abs(fa[n]));
+    diff = std::max(diff, std::abs(fa[n] - fb[n]));
+  }
+  EXPECT_LT(diff, 1e-6 * scale);  // ...and the field does not
 }
 
 double landgrebe_radius(double CT, double age) {
@@ -195,7 +282,7 @@ TEST(FreeWake, InfluenceCoefficientsEqualTheDirectSum) {
   WakeSetup s = bo105_setup(0.5);
   s.wake.turns = 2;
   FreeWakeInflow w(s);
-  const int J = w.grid().J, K = w.grid().K, M = w.grid().M;
+  const int J = w.grid().J, M = w.grid().M;
   std::vector<double> st(w.state_size());
   w.initial_state(0.005, st.data());
   for (int n = 0; n < J * M; ++n) st[n] *= 1.0 + 0.4 * std::sin(0.37 * n) + 0.2 * std::cos(0.05 * n);
@@ -206,21 +293,9 @@ TEST(FreeWake, InfluenceCoefficientsEqualTheDirectSum) {
   w.relax_geometry(flight);
   const FreeWakeState e = w.export_state();
   const WakeGrid g = w.grid();
-  std::vector<double> core(K);
-  for (int k = 0; k < K; ++k) core[k] = w.tip_core(k);
-  const WakeShape shape{&g,
-                        s.blades,
-                        e.structure,
-                        e.node_height,
-                        e.mx,
-                        e.my,
-                        e.mz,
-                        0.3,
-                        0.0,
-                        -0.3 * std::tan(0.08),
-                        e.descent,
-                        core,
-                        s.wake.sheet_core_chords * s.chord};
+  // The wake's own view of its geometry (structure, heights, markers, cores, flight); what is
+  // checked is the assembly of C and q = C Gamma against the direct sum over the same segments.
+  const WakeShape shape = w.current_shape();
   const std::span<const double> gamma = std::span<const double>(e.state).first(J * M);
   double scale = 0.0;
   for (double v : w.normal()) scale = std::max(scale, std::abs(v));
