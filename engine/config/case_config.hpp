@@ -89,11 +89,11 @@ struct WakeConfig {
   double kinematic_viscosity = 1.46e-5;  // m^2/s (ISA sea level), E
   double sheet_core_chords = 1.0;        // core of the near-wake sheet, root and bound vortices / c, E
   double relaxation = 0.75;              // omega of the geometry relaxation
-  double tolerance = 1e-3;           // RMS change of the tip-vortex markers over the disk per relaxation, / R
-  int max_iterations = 60;           // geometry relaxations (each followed by a periodic solve)
-  double structure_tolerance = 0.0;  // the trailed structure is held once a relaxation changes less, / R
-  int structure_iterations = 500;    // relaxations that may rebuild the trailed structure (500: all)
-  double dual_peak_threshold = 0.5;  // outboard negative peak / inboard peak above which: dual, E
+  double tolerance = 1e-3;  // RMS change of the tip-vortex markers over the disk per relaxation, / R
+  int max_iterations = 60;  // geometry relaxations (each followed by a periodic solve)
+  double structure_tolerance = 2e-3;  // with dual-peak steps: structure held below this change, / R
+  int structure_iterations = 500;     // relaxations that may rebuild the trailed structure (500: all)
+  double dual_peak_threshold = 0.5;   // outboard negative peak / inboard peak above which: dual, E
 };
 
 struct FuselageConfig {

@@ -78,6 +78,7 @@ WakeGrid wake_grid(const WakeSetup& s) {
 FreeWakeInflow::FreeWakeInflow(WakeSetup setup)
     : setup_(ascending_stations(std::move(setup), order_)), grid_(wake_grid(setup_)) {
   const int J = grid_.J, K = grid_.K, M = grid_.M;
+  omega_ = setup_.wake.relaxation;
   if (M < 2 || J % setup_.blades != 0 || K < 2 || J > 2 * kMaxHarmonics)
     throw std::invalid_argument(
         "free wake: needs >= 2 stations and 360 / step a multiple of the blades, step >= 2 deg");
@@ -177,8 +178,7 @@ void FreeWakeInflow::rebuild_structure() {
     // The release radius is relaxed too: where two maxima of the circulation compete, the peak
     // station, and with it the trailed centroid, jumps from one trim to the next.
     if (release > 0.0)
-      move_release(edges_, release + setup_.wake.relaxation * (structure_[c].node[M] - release),
-                   structure_[c]);
+      move_release(edges_, release + omega_ * (structure_[c].node[M] - release), structure_[c]);
     const double* z = geo_state_.data() + J * M + c * M;
     for (int m = 0; m <= M; ++m)
       node_height_[static_cast<std::size_t>(c) * (M + 1) + m] = at_radius(r, z, structure_[c].node[m]);
@@ -344,11 +344,11 @@ GeometryStep FreeWakeInflow::relax_geometry(const FlightState& flight) {
   // The circulation and blade positions the geometry is built from are relaxed like the markers:
   // where the circulation has a broad maximum, its peak station and so the release radius (the
   // trailed centroid) can jump between trims, and a release point that jumps moves the whole vortex.
-  for (std::size_t n = 0; n < geo_state_.size(); ++n)
-    geo_state_[n] += setup_.wake.relaxation * (state_[n] - geo_state_[n]);
-  // The trailed structure follows the circulation until a relaxation changes the geometry by less
-  // than wake.structure_tolerance (at most wake.structure_iterations relaxations), and is then held;
-  // only the blade heights follow.
+  for (std::size_t n = 0; n < geo_state_.size(); ++n) geo_state_[n] += omega_ * (state_[n] - geo_state_[n]);
+  // The trailed structure follows the circulation; with the outboard envelope it does so
+  // continuously, except for the single or dual peak choice. So where a step is dual, the structure
+  // is held once a relaxation changes the geometry by less than wake.structure_tolerance (or after
+  // wake.structure_iterations relaxations), and only the blade heights follow.
   if (!structure_held_ && iterations_ < setup_.wake.structure_iterations)
     rebuild_structure();
   else
@@ -394,7 +394,7 @@ GeometryStep FreeWakeInflow::relax_geometry(const FlightState& flight) {
   double sum = 0.0;
   long counted = 0;
   const int k_conv = std::min(K, J);
-  const double w = setup_.wake.relaxation;
+  const double w = omega_;
   for (int j = 0; j < J; ++j)
     for (int k = 1; k <= K; ++k) {
       const std::size_t n = static_cast<std::size_t>(j) * (K + 1) + k;
@@ -406,9 +406,18 @@ GeometryStep FreeWakeInflow::relax_geometry(const FlightState& flight) {
       mx_[n] += w * dx, my_[n] += w * dy, mz_[n] += w * dz;
     }
   last_change_ = counted ? std::sqrt(sum / static_cast<double>(counted)) : 0.0;
-  if (last_change_ < setup_.wake.structure_tolerance) structure_held_ = true;
+  if (last_change_ < setup_.wake.structure_tolerance &&
+      std::any_of(structure_.begin(), structure_.end(), [](const TrailStructure& t) { return t.dual; }))
+    structure_held_ = true;
   ++iterations_;
   ++case_iterations_;
+  // A relaxation that stalls (the change not below kStallRatio of two relaxations before: a cycle of
+  // the relaxed map) is halved, down to kMinRelaxation of wake.relaxation. The fixed point does not
+  // depend on the factor (README), only whether and how fast it is reached.
+  if (case_iterations_ > 2 && last_change_ > kStallRatio * change_history_[0])
+    omega_ = std::max(0.5 * omega_, kMinRelaxation * setup_.wake.relaxation);
+  change_history_[0] = change_history_[1];
+  change_history_[1] = last_change_;
   rebuild_influence();
   apply_influence();
   return {last_change_, case_iterations_};
@@ -511,6 +520,8 @@ bool FreeWakeInflow::import_state(const FreeWakeState& w) {
   iterations_ = w.relaxations;
   structure_held_ = w.structure_held;
   case_iterations_ = 0;
+  omega_ = setup_.wake.relaxation;
+  change_history_ = {INFINITY, INFINITY};
   descent_ = w.descent;
   built_ = true;
   imported_ = true;

@@ -18,6 +18,8 @@
 // The marker velocities and C are computed per wake step in parallel (oneTBB, isolated: a case in a
 // sweep does not take other cases' work); each step writes only its own rows, so the result is the
 // same for any thread count.
+#include <array>
+#include <cmath>
 #include <vector>
 
 #include "engine/inflow/inflow_model.hpp"
@@ -68,8 +70,8 @@ class FreeWakeInflow final : public InflowModel {
   FreeWakeState export_state() const;
   // Starts from a converged wake of the same grid (false, and nothing changed, for another grid).
   // initial_state() then returns its circulation and heights. A case started from a converged wake
-  // keeps its trailed structure (peak stations, release radii: held at wake.structure_tolerance) and
-  // relaxes only the geometry and strengths; its relaxations count towards wake.structure_iterations.
+  // keeps the prerequisite's trailed structure if that was held (dual-peak steps,
+  // wake.structure_tolerance); its relaxations count towards wake.structure_iterations.
   bool import_state(const FreeWakeState& w);
   const WakeGrid& grid() const { return grid_; }
   // The lattice's view of the current geometry and flight (spans into this wake's arrays).
@@ -113,9 +115,12 @@ class FreeWakeInflow final : public InflowModel {
   std::vector<double> fourier_;  // [(component * (J/2 + 1) + h) * 2 M]: a_h over stations, then b_h
   bool built_ = false;
   bool imported_ = false;        // started from another case's wake: C is rebuilt at the next update
-  bool structure_held_ = false;  // wake.structure_tolerance reached: the structure is no longer rebuilt
+  bool structure_held_ = false;  // wake.structure_tolerance reached with dual-peak steps: not rebuilt
   int iterations_ = 0;           // relaxations in all (an imported wake's included)
   int case_iterations_ = 0;      // relaxations by this model
+  double omega_ = 0.0;           // the relaxation factor now: wake.relaxation, halved where it stalls
+  std::array<double, 2> change_history_{INFINITY, INFINITY};  // the changes of the last two relaxations
+  static constexpr double kStallRatio = 0.9, kMinRelaxation = 0.25;
   double last_change_ = 0.0;
   double vx_ = 0, vy_ = 0, vz_ = 0, lambda_free_ = 0, lambda_i_mean_ = 0;
   double descent_ =
