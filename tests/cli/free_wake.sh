@@ -36,7 +36,7 @@ assert w["geometry_iterations"] >= 1 and w["last_change_over_R"] < w["tolerance_
 assert w["segments"] > 1000 and w["miss_distance_m"] >= 0.0, w
 assert 0.0 < w["tip_gamma_min_m2_s"] <= w["tip_gamma_max_m2_s"] < 100.0, w  # single peak at mu = 0.3
 
-# Glauert: measured +5 % at mu = 0.30 (+3 % at 0.20, -13 % at 0.35: README); tolerance 15 %.
+# Glauert: measured +8 % at mu = 0.30 (+9 % at 0.20, -11 % at 0.35: README); tolerance 15 %.
 mu, CT = d["mu"], d["CT"]
 lam_c = mu * math.tan(math.radians(d["trim"]["alpha_R_deg"]))
 li = inf["lambda_mean"] - lam_c
@@ -78,7 +78,7 @@ for i in (2, 1, 0):
 kx = c[1] / c[0]
 chi = math.atan2(mu, lam_c + li)
 drees = 4 / 3 * (1 - math.cos(chi) - 1.8 * mu * mu) / math.sin(chi)
-# Measured kx = 1.55, 1.6 x Drees (README): positive and within 0.5-2.5 x Drees.
+# Measured kx = 1.51, 1.6 x Drees (README): positive and within 0.5-2.5 x Drees.
 assert kx > 0 and 0.5 * drees < kx < 2.5 * drees, (kx, drees)
 PY
 
