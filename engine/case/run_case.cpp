@@ -89,9 +89,10 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
   // finite-difference column then sees one small perturbation, not the previous column's too.
   std::vector<double> y_best = y;
   double best_norm = INFINITY;
-  // Between free-wake relaxations the periodic responses are held, like the trims, to a tolerance that
-  // follows the geometry's change: at most kWakeTrimLooseness x solver.periodic_tol, then that.
-  double periodic_looseness = inflow->has_geometry() ? kWakeTrimLooseness : 1.0;
+  // Between free-wake relaxations the trims and periodic responses are held to tolerances that follow
+  // the geometry's change: at most kWakeTrimLooseness x solver.trim_tol and solver.periodic_tol, then
+  // those (1 without a wake, and once the geometry has converged).
+  double wake_looseness = inflow->has_geometry() ? kWakeTrimLooseness : 1.0;
   struct TimeLimit {};
   const double limit = cfg.solver.max_case_seconds;
   auto periodic = [&](const trimeq::TrimVector& tv) {
@@ -106,7 +107,7 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
     // follows the geometry's change before: at mu = 0.30 that moves the 4/rev loads by < 0.1 % and
     // saves 22 % of the revolutions. A tenth of the floor (what the wake with scrambled stations
     // needed) changed the 4/rev loads at mu = 0.2 and 0.3 by < 0.1 % and cost 12-15 % more revolutions.
-    const double floor = po.tolerance * periodic_looseness;
+    const double floor = po.tolerance * wake_looseness;
     po_trim.tolerance = std::clamp(0.05 * best_norm, floor, std::max(po.tolerance, 1e-3));
     last = solver.solve(controls_from(tv, mu), y, po_trim);
     res.revolutions += last.revolutions;
@@ -179,7 +180,7 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
   Eigen::MatrixXd J_wake;
   int trim_counts[3] = {0, 0, 0};  // over every trim of the wake's outer loop
   bool wake_converged = false;
-  double outer_tol = inflow->has_geometry() ? kWakeTrimLooseness * to.tol : to.tol;
+  auto outer_tol = [&] { return to.tol * wake_looseness; };
   double chord_norm = INFINITY;  // the residual of the last chord step; infinite after a full trim
   // One chord step from q0: true if taken (tr then holds the response's residual and the stepped
   // controls in tr.q), false if a full trim must follow (the response failed, or its residual is too
@@ -196,7 +197,7 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
     tr.residual_norm = norm;
     tr.jacobian = J_wake;
     tr.q = q0;
-    if (norm > outer_tol) {
+    if (norm > outer_tol()) {
       tr.q -= to.relaxation * J_wake.partialPivLu().solve(r);
       trim_counts[0] += 1;
     }
@@ -227,7 +228,7 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
       } else if (!(inflow->has_geometry() && !wake_converged && J_wake.rows() == prob.n && chord_step())) {
         // (Propulsive trim: a failed chord step's response is reused from `evaluated`.)
         trim::TrimOptions tk = to;
-        tk.tol = outer_tol;
+        tk.tol = outer_tol();
         tr = trim::solve_trim(prob, q0, tk, J0);
         trim_counts[0] += tr.iterations;
         trim_counts[1] += tr.jacobian_evaluations;
@@ -247,15 +248,12 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
       // motion is wasted: the trim tolerance follows the geometry's change, between
       // kWakeTrimLooseness x solver.trim_tol far from convergence and solver.trim_tol at it.
       wake_converged = g.change < cfg.wake.tolerance;
-      periodic_looseness =
+      wake_looseness =
           wake_converged ? 1.0 : std::clamp(g.change / cfg.wake.tolerance, 1.0, kWakeTrimLooseness);
-      outer_tol = wake_converged
-                      ? to.tol
-                      : to.tol * std::clamp(g.change / cfg.wake.tolerance, 1.0, kWakeTrimLooseness);
       // Responses at the old geometry are no longer this rotor's. The best residual is kept (at
       // least the trim tolerance), so the next responses stay as tight as near trim.
       evaluated.clear();
-      best_norm = std::max(best_norm, outer_tol);
+      best_norm = std::max(best_norm, outer_tol());
       if (wake_converged && hold) break;
       if (g.iterations >= cfg.wake.max_iterations) {
         wake_failure = "the free wake did not converge: its last relaxation moved the tip vortices by " +

@@ -24,8 +24,15 @@ void WakeLattice::build(const WakeShape& w, int j, bool skip_own_bound) {
   for (int b = 0; b < w.blades; ++b) {
     const int jb = (j + b * (J / w.blades)) % J;
     auto creation = [&](int k) { return ((jb - k) % J + J) % J; };
-    // Node m of the row of age k: the free marker for the tip, else released from the blade at its
-    // creation step and convected by the free stream and the prescribed descent (seed 4.31, D = 0).
+    // A point of the row of age k released from the blade at radius rho and height z at its creation
+    // step, convected by the free stream and the prescribed descent (seed 4.31, D = 0).
+    auto released = [&](int k, double rho, double z, double* p) {
+      const double psi = creation(k) * h, age = k * h;
+      p[0] = rho * std::cos(psi) + w.vx * age;
+      p[1] = rho * std::sin(psi) + w.vy * age;
+      p[2] = z + (w.vz - w.descent) * age;
+    };
+    // Node m of the row of age k: the free marker for the tip, else released at the structure's node.
     auto node = [&](int k, int m, double* p) {
       if (m == M) {
         const std::size_t o = static_cast<std::size_t>(jb) * (K + 1) + k;
@@ -33,10 +40,7 @@ void WakeLattice::build(const WakeShape& w, int j, bool skip_own_bound) {
         return;
       }
       const int c = creation(k);
-      const double rho = w.structure[c].node[m], psi = c * h, age = k * h;
-      p[0] = rho * std::cos(psi) + w.vx * age;
-      p[1] = rho * std::sin(psi) + w.vy * age;
-      p[2] = w.node_height[static_cast<std::size_t>(c) * (M + 1) + m] + (w.vz - w.descent) * age;
+      released(k, w.structure[c].node[m], w.node_height[static_cast<std::size_t>(c) * (M + 1) + m], p);
     };
     auto col = [&](int k, int i) { return creation(k) * M + w.structure[creation(k)].src[i]; };
     double pa[3], pb[3];
@@ -63,11 +67,7 @@ void WakeLattice::build(const WakeShape& w, int j, bool skip_own_bound) {
     // strip's own edges, released from the blade like the sheet.
     if (!w.edges.empty()) {
       auto edge_node = [&](int k, int m, double* p) {
-        const int c = creation(k);
-        const double rho = w.edges[m], psi = c * h, age = k * h;
-        p[0] = rho * std::cos(psi) + w.vx * age;
-        p[1] = rho * std::sin(psi) + w.vy * age;
-        p[2] = w.edge_height[static_cast<std::size_t>(c) * (M + 1) + m] + (w.vz - w.descent) * age;
+        released(k, w.edges[m], w.edge_height[static_cast<std::size_t>(creation(k)) * (M + 1) + m], p);
       };
       double qa[3], qb[3], qc[3], qd[3];
       for (int k = 0; k < Kn; ++k) {
