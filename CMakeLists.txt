@@ -63,6 +63,10 @@ add_custom_target(version_header ALL
                   BYPRODUCTS ${RS_VERSION_HEADER}
                   COMMENT "Reading the git revision")
 
+include(cmake/precompiled_headers.cmake)
+# The engine, the runner, the command and the benchmarks: every one of them already depends on Eigen.
+rs_pch_group(rs_pch_engine HEADERS ${RS_PCH_STD} <Eigen/Dense> LINKS Eigen3::Eigen)
+
 add_subdirectory(kernels)
 add_subdirectory(engine)
 add_subdirectory(results_schema)

@@ -5,6 +5,7 @@ foreach(file ${RS_BENCH_SOURCES})
   add_executable(${name} ${file})
   target_link_libraries(${name} PRIVATE rs_engine)
   add_dependencies(${name} version_header)
+  rs_use_pch(rs_pch_engine ${name})
 endforeach()
 # The cube writer alone, with the runner's baseline schema and records.
 target_link_libraries(bench_cube_writer PRIVATE rs_runner)

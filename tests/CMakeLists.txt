@@ -18,6 +18,8 @@ foreach(file ${RS_UNIT_TESTS})
   list(APPEND RS_UNIT_TEST_TARGETS test_${name})
 endforeach()
 add_custom_target(unit_tests DEPENDS ${RS_UNIT_TEST_TARGETS})
+rs_pch_group(rs_pch_tests HEADERS ${RS_PCH_STD} <Eigen/Dense> <gtest/gtest.h> LINKS Eigen3::Eigen GTest::gtest)
+rs_use_pch(rs_pch_tests ${RS_UNIT_TEST_TARGETS})
 
 # Command-line tests run the real binary (exit codes, JSON, messages): tests/cli/<name>.sh BIN SRC.
 # A script whose header says "# ctest label: sweep" also gets the label `sweep`: the sweep runner's

@@ -23,9 +23,10 @@ using rs::actuators::MicroflapModel;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-rs::ActuatorConfig flap(std::vector<std::string> sets) {
-  sets.insert(sets.begin(), "actuator.kind=microflap");
-  return rs::load_case_config("", sets).actuator;
+rs::ActuatorConfig flap(const std::vector<std::string>& sets) {
+  std::vector<std::string> all{"actuator.kind=microflap"};
+  all.insert(all.end(), sets.begin(), sets.end());
+  return rs::load_case_config("", all).actuator;
 }
 
 // Stations at 0.70, 0.75 and 0.80 R are on the default segment (0.69-0.81 R); 0.5 and 0.9 R are not.

@@ -10,9 +10,10 @@
 
 namespace {
 
-rs::CaseConfig afc(std::vector<std::string> sets) {
-  sets.insert(sets.begin(), "actuator.kind=afc");
-  return rs::load_case_config("", sets);
+rs::CaseConfig afc(const std::vector<std::string>& sets) {
+  std::vector<std::string> all{"actuator.kind=afc"};
+  all.insert(all.end(), sets.begin(), sets.end());
+  return rs::load_case_config("", all);
 }
 
 TEST(ActuationSummary, SquareWaveJetPowerIsTheCubeLaw) {
