@@ -3,10 +3,11 @@
 # the header: gtest/gtest.h 4.0 s, Eigen/Dense 4.8 s, against 15-55 s for a whole unit test at -O3),
 # and the 47 unit tests parse both again each. Each group below is compiled once and reused by every
 # target of the group (REUSE_FROM), which requires the group's compile flags to be the targets'.
-# A group holds only headers its targets already depend on (Eigen for the engine's targets, and
-# GoogleTest for the tests); a file that forgets a standard header still builds with the groups, so a
-# build with -DROTORSWEEP_PCH=OFF is the check that every file includes what it uses (scripts/test
-# --sanitize builds its ThreadSanitizer build so).
+# A group holds headers its targets depend on (Eigen for the engine's targets; GoogleTest and Eigen
+# for the tests, where only the kernels' tests do not link Eigen). A file that forgets a header still
+# builds with the groups, so a build with -DROTORSWEEP_PCH=OFF is the check that a file includes what
+# it uses: scripts/test --sanitize builds its ThreadSanitizer build so, which covers the engine, the
+# runner and the command (not the tests or the benchmarks).
 option(ROTORSWEEP_PCH "Precompile the standard-library, Eigen and GoogleTest headers" ON)
 
 set(RS_PCH_STD <algorithm> <array> <cmath> <cstddef> <cstdint> <limits> <memory> <numbers> <optional>
