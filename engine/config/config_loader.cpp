@@ -460,6 +460,17 @@ std::vector<std::string> config_warnings(const CaseConfig& c) {
   near_harmonic("flap", c.blade.flap_frequency, c.blade.flap_stiffness);
   near_harmonic("lag", c.blade.lag_frequency, c.blade.lag_stiffness);
   near_harmonic("torsion", c.blade.torsion_frequency, c.blade.torsion_stiffness);
+  // A closed loop stops when an update would move the control by less than control.update_tol. With the
+  // free wake every held run's loads carry the geometry's convergence error; at 1e-3 R it moved the
+  // control by 0.003-0.007 per update (mu = 0.30, update_tol 1e-3), and at 2e-4 R the loop converged in
+  // 3-13 updates (README, "Closed-loop HHC").
+  constexpr double kClosedLoopWakeTolerance = 2e-4;
+  if (c.control.hhc != HhcMode::none && c.inflow.model == InflowModel::free_wake &&
+      c.wake.tolerance > kClosedLoopWakeTolerance) {
+    w.push_back("wake.tolerance = " + format_double(c.wake.tolerance) +
+                " with a closed loop (control.hhc): the wake's convergence error moves the control by more "
+                "than control.update_tol, so the loop may run to control.max_updates; 2e-4 lets it converge");
+  }
   return w;
 }
 

@@ -398,6 +398,7 @@ void register_case_command(CLI::App& app) {
   sub->callback([args] {
     const CaseConfig cfg = load_case_config(args->file, args->sets);
     check_table_files(cfg, [&](std::string_view key) { return where_set(key, args->file, args->sets); });
+    for (const auto& w : config_warnings(cfg)) std::cerr << "rotorsweep: warning: " << w << '\n';
     CaseOptions opt;
     opt.loads_map = !args->loads_map.empty();
     if (opt.loads_map) check_output_file(args->loads_map, "--loads-map");

@@ -380,6 +380,22 @@ TEST(ConfigLoader, WarningsForUnusedOrResonantSettings) {
   EXPECT_NE(w[2].find("blade.lag_frequency = 1.01 is within 0.02/rev of 1/rev"), std::string::npos);
 }
 
+TEST(ConfigLoader, WarnsOfALooseWakeToleranceInAClosedLoop) {
+  // Reference: the README's measurement (mu = 0.30, 1.2 kW): at wake.tolerance 1e-3 R the control kept
+  // moving above control.update_tol for 20 updates; at 2e-4 R the loop converged in 5.
+  const std::vector<std::string> loop{"inflow.model=free_wake", "actuator.kind=afc", "control.hhc=classical"};
+  const auto w = config_warnings(load_case_config("", loop));
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("wake.tolerance = "), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("control.max_updates"), std::string::npos) << w[0];
+  std::vector<std::string> tight = loop;
+  tight.push_back("wake.tolerance=2e-4");
+  EXPECT_TRUE(config_warnings(load_case_config("", tight)).empty());
+  // Without a loop, or with another inflow, the default tolerance is not warned about.
+  EXPECT_TRUE(config_warnings(load_case_config("", {"inflow.model=free_wake"})).empty());
+  EXPECT_TRUE(config_warnings(load_case_config("", {"actuator.kind=afc", "control.hhc=classical"})).empty());
+}
+
 TEST(ConfigLoader, ToTomlRoundTripsEveryFieldBitwise) {
   const CaseConfig original = everything_changed();
   EXPECT_NO_THROW(validate(original));
