@@ -7,3 +7,10 @@ add_executable(rotorsweep ${RS_CLI_SOURCES})
 target_link_libraries(rotorsweep PRIVATE rs_runner rs_engine CLI11::CLI11 TBB::tbb)
 add_dependencies(rotorsweep version_header)
 rs_use_pch(rs_pch_engine rotorsweep)
+# Every cli/ file includes CLI11, whose header compiles its validator objects and parser into each
+# translation unit (g++ -O3 on a file holding only the #include: 16.6 s, 5.8 s of it parsing). Built as
+# one unit, the command costs 45 s of CPU instead of 166 s (measured here). Without precompiled headers
+# (the include check, cmake/precompiled_headers.cmake) each file is still compiled on its own.
+if(ROTORSWEEP_PCH)
+  set_target_properties(rotorsweep PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+endif()

@@ -39,7 +39,7 @@ rs::CaseConfig load(const ModesArgs& a) {
 #endif
 }
 
-std::string num(double v) {
+std::string g15(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.15g", v);
   return buf;
@@ -47,7 +47,7 @@ std::string num(double v) {
 
 std::string json_array(const std::vector<double>& v, double scale = 1.0) {
   std::string s = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v[i] * scale);
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + g15(v[i] * scale);
   return s + "]";
 }
 
@@ -70,9 +70,9 @@ void print_modes(const rs::CaseConfig& cfg, const st::BladeModeInput& in, bool j
   const double om = cfg.rotor.omega;
   const auto fl = freqs(m.flap), lg = freqs(m.lag), to = freqs(m.torsion);
   if (json) {
-    std::cout << "{" << json_freqs(fl, lg, to, om) << ", \"stiffness\": {\"flap\": " << num(m.flap_stiffness)
-              << ", \"lag\": " << num(m.lag_stiffness) << ", \"torsion\": " << num(m.torsion_stiffness)
-              << "}, \"omega_rad_s\": " << num(om) << ", \"root_offset\": " << num(in.root_offset)
+    std::cout << "{" << json_freqs(fl, lg, to, om) << ", \"stiffness\": {\"flap\": " << g15(m.flap_stiffness)
+              << ", \"lag\": " << g15(m.lag_stiffness) << ", \"torsion\": " << g15(m.torsion_stiffness)
+              << "}, \"omega_rad_s\": " << g15(om) << ", \"root_offset\": " << g15(in.root_offset)
               << ", \"ritz_functions\": " << in.ritz_functions << "}\n";
     return;
   }
@@ -100,7 +100,7 @@ void print_fan(const rs::CaseConfig& cfg, const st::BladeModeInput& in, bool jso
   if (json) {
     std::cout << "[";
     for (std::size_t k = 0; k < fan.size(); ++k)
-      std::cout << (k ? ",\n " : "") << "{\"omega_ratio\": " << num(fan[k].omega_ratio) << ", "
+      std::cout << (k ? ",\n " : "") << "{\"omega_ratio\": " << g15(fan[k].omega_ratio) << ", "
                 << json_freqs(fan[k].flap, fan[k].lag, fan[k].torsion, om) << "}";
     std::cout << "]\n";
     return;

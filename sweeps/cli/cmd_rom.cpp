@@ -26,7 +26,7 @@ namespace {
 
 namespace ra = rs::actuators;
 
-std::string num(double v) {
+std::string g10(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.10g", v);
   return buf;
@@ -77,23 +77,23 @@ void run_prml(const PrmlOptions& o) {
     throw Exit(2, "rom prml: --stages must be " + std::to_string(ra::kPrmlMinStages) + " to " +
                       std::to_string(ra::kPrmlMaxStages) + ", not " + std::to_string(o.stages));
   if (!(o.clock_per_rev > 0) || !finite(o.clock_per_rev))
-    throw Exit(2, "rom prml: --clock-per-rev must be > 0, not " + num(o.clock_per_rev));
+    throw Exit(2, "rom prml: --clock-per-rev must be > 0, not " + g10(o.clock_per_rev));
   if (!(o.samples_per_rev > 0) || !finite(o.samples_per_rev))
-    throw Exit(2, "rom prml: --samples-per-rev must be > 0, not " + num(o.samples_per_rev));
+    throw Exit(2, "rom prml: --samples-per-rev must be > 0, not " + g10(o.samples_per_rev));
   if (!std::isnan(o.omega) && (!(o.omega > 0) || !finite(o.omega)))
-    throw Exit(2, "rom prml: --omega must be > 0 (rad/s), not " + num(o.omega));
+    throw Exit(2, "rom prml: --omega must be > 0 (rad/s), not " + g10(o.omega));
   const auto levels = ra::prml_levels(ra::prml_feedback(o.stages));
   // Default: one period of the sequence.
   const double revs = std::isnan(o.revs) ? static_cast<double>(levels.size()) / o.clock_per_rev : o.revs;
   if (!(revs >= 0) || !finite(revs) || revs * o.samples_per_rev > 1e8)
-    throw Exit(2, "rom prml: --revs must be >= 0 and give at most 1e8 samples, not " + num(revs));
+    throw Exit(2, "rom prml: --revs must be >= 0 and give at most 1e8 samples, not " + g10(revs));
   const auto u = ra::prml_signal(levels, o.clock_per_rev, o.samples_per_rev, revs);
   const bool with_time = !std::isnan(o.omega);
   std::string text = with_time ? "psi_deg,time,level\n" : "psi_deg,level\n";
   for (std::size_t i = 0; i < u.size(); ++i) {
     const double rev = static_cast<double>(i) / o.samples_per_rev;
-    text.append(num(360.0 * rev)).append(",");
-    if (with_time) text.append(num(2.0 * std::numbers::pi * rev / o.omega)).append(",");
+    text.append(g10(360.0 * rev)).append(",");
+    if (with_time) text.append(g10(2.0 * std::numbers::pi * rev / o.omega)).append(",");
     text.append(std::to_string(u[i])).append("\n");
   }
   write_output(o.out, text, "rom prml");
@@ -110,7 +110,7 @@ struct FitOptions {
 
 void run_fit(const FitOptions& o) {
   if (!std::isnan(o.mach) && !(o.mach >= 0 && o.mach < 1))
-    throw Exit(2, "rom fit: --mach must be >= 0 and < 1, not " + num(o.mach));
+    throw Exit(2, "rom fit: --mach must be >= 0 and < 1, not " + g10(o.mach));
   if (!std::isnan(o.alpha_deg) && !finite(o.alpha_deg)) throw Exit(2, "rom fit: --alpha-deg must be finite");
   if (o.tau_min < 0 || o.tau_max < 0 || !finite(o.tau_min) || !finite(o.tau_max))
     throw Exit(2, "rom fit: --tau-min and --tau-max must be >= 0 (0: automatic)");
@@ -138,18 +138,18 @@ void run_fit(const FitOptions& o) {
     const ra::ProcessFit fit = ra::fit_process_models(h, fo);
     rows.append(ra::afc_table_row(mach, alpha, fit.params)).append("\n");
     std::ostringstream line;
-    line << file << ": mach " << num(mach) << ", alpha_deg " << num(alpha) << ", " << h.s.size()
-         << " samples; rms residual / rms of dC U: lift " << num(fit.rms_residual[0] / fit.rms_data[0])
-         << ", moment " << num(fit.rms_residual[1] / fit.rms_data[1]) << ", drag "
-         << num(fit.rms_residual[2] / fit.rms_data[2]);
+    line << file << ": mach " << g10(mach) << ", alpha_deg " << g10(alpha) << ", " << h.s.size()
+         << " samples; rms residual / rms of dC U: lift " << g10(fit.rms_residual[0] / fit.rms_data[0])
+         << ", moment " << g10(fit.rms_residual[1] / fit.rms_data[1]) << ", drag "
+         << g10(fit.rms_residual[2] / fit.rms_data[2]);
     comments.append("# ").append(line.str()).append("\n");
     summary.append(line.str()).append("\n");
     for (int k = 0; k < ra::kAfcChannels; ++k)
       if (fit.tau_at_bound[k])
-        warnings.push_back(file + ": tau_" + ra::afc_channel_name(k) + " = " + num(fit.params.tau[k]) +
-                           " is on the search bound [" + num(fit.tau_min) + ", " + num(fit.tau_max) +
+        warnings.push_back(file + ": tau_" + ra::afc_channel_name(k) + " = " + g10(fit.params.tau[k]) +
+                           " is on the search bound [" + g10(fit.tau_min) + ", " + g10(fit.tau_max) +
                            "] semichords: not identified (K_" + ra::afc_channel_name(k) + " = " +
-                           num(fit.params.K[k]) + ")");
+                           g10(fit.params.K[k]) + ")");
   }
   write_output(o.out, comments + ra::afc_table_header() + "\n" + rows, "rom fit");
   for (const auto& w : warnings) std::cerr << "rotorsweep: warning: " << w << '\n';
@@ -207,24 +207,24 @@ void run_eval(const EvalOptions& o) {
       const std::vector<double>& ts = c_s >= 0 ? s : t;
       const int c_time = c_s >= 0 ? c_s : c_t;
       if (r > 0 && !(ts[r] > ts[r - 1]))
-        csv.fail_at(r, c_time, num(ts[r]) + " does not increase on the previous row's " + num(ts[r - 1]));
+        csv.fail_at(r, c_time, g10(ts[r]) + " does not increase on the previous row's " + g10(ts[r - 1]));
       if (jets) {
         for (int c : {c_ss, c_ps}) {
           const double u = csv.columns[c][r];
-          if (u < 0 || u > 1) csv.fail_at(r, c, num(u) + " is outside [0, 1] (jet off 0, full strength 1)");
+          if (u < 0 || u > 1) csv.fail_at(r, c, g10(u) + " is outside [0, 1] (jet off 0, full strength 1)");
         }
         u_ss.push_back(csv.columns[c_ss][r]);
         u_ps.push_back(csv.columns[c_ps][r]);
       } else {
         const double l = csv.columns[c_level][r];
-        if (l < -1 || l > 1) csv.fail_at(r, c_level, num(l) + " is outside [-1, 1] (-1 PS jet, +1 SS jet)");
+        if (l < -1 || l > 1) csv.fail_at(r, c_level, g10(l) + " is outside [-1, 1] (-1 PS jet, +1 SS jet)");
         const auto j = ra::jet_inputs(l);  // seed 5.21-5.22, 1 % threshold
         u_ss.push_back(j.ss);
         u_ps.push_back(j.ps);
       }
       if (c_U >= 0) {
         const double u = csv.columns[c_U][r];
-        if (!(u > 0)) csv.fail_at(r, c_U, num(u) + " must be > 0 (m/s)");
+        if (!(u > 0)) csv.fail_at(r, c_U, g10(u) + " must be > 0 (m/s)");
         U.push_back(u);
       } else {
         U.push_back(U_free);
@@ -237,8 +237,8 @@ void run_eval(const EvalOptions& o) {
   ra::AfcParams p;
   const bool clamped = schedule.evaluate(o.mach, o.alpha_deg * std::numbers::pi / 180.0, p);
   if (const auto msg = ra::validate(p); !msg.empty())
-    throw Exit(2, "rom eval: the table gives " + msg + " at mach " + num(o.mach) + ", alpha_deg " +
-                      num(o.alpha_deg));
+    throw Exit(2, "rom eval: the table gives " + msg + " at mach " + g10(o.mach) + ", alpha_deg " +
+                      g10(o.alpha_deg));
   const ra::AfcRomHistory h = ra::afc_rom_simulate(p, s, u_ss, u_ps, U);
 
   std::string text = "# rotorsweep rom eval: pulsed-jet ROM (seed 3.5-3.9) from rest at the first sample\n";
@@ -246,9 +246,9 @@ void run_eval(const EvalOptions& o) {
       .append(schedule.source())
       .append(clamped ? " (query clamped into its training points)\n" : "\n");
   text.append("# mach = ")
-      .append(num(o.mach))
+      .append(g10(o.mach))
       .append("\n# alpha_deg = ")
-      .append(num(o.alpha_deg))
+      .append(g10(o.alpha_deg))
       .append("\n");
   for (const char* what : {"K_", "tau_"})
     for (int k = 0; k < ra::kAfcChannels; ++k)
@@ -256,19 +256,19 @@ void run_eval(const EvalOptions& o) {
           .append(what)
           .append(ra::afc_channel_name(k))
           .append(" = ")
-          .append(num(what[0] == 'K' ? p.K[k] : p.tau[k]))
+          .append(g10(what[0] == 'K' ? p.K[k] : p.tau[k]))
           .append("\n");
   text.append(with_time ? "time,reduced_time,u_ss,u_ps,U,dcl,dcm,dcd\n"
                         : "reduced_time,u_ss,u_ps,U,dcl,dcm,dcd\n");
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (with_time) text.append(num(t[i])).append(",");
-    text.append(num(s[i])).append(",").append(num(u_ss[i])).append(",").append(num(u_ps[i])).append(",");
-    text.append(num(U[i])).append(",").append(num(h.dcl[i])).append(",").append(num(h.dcm[i])).append(",");
-    text.append(num(h.dcd[i])).append("\n");
+    if (with_time) text.append(g10(t[i])).append(",");
+    text.append(g10(s[i])).append(",").append(g10(u_ss[i])).append(",").append(g10(u_ps[i])).append(",");
+    text.append(g10(U[i])).append(",").append(g10(h.dcl[i])).append(",").append(g10(h.dcm[i])).append(",");
+    text.append(g10(h.dcd[i])).append("\n");
   }
   write_output(o.out, text, "rom eval");
   if (clamped)
-    std::cerr << "rotorsweep: warning: rom eval: (mach " << num(o.mach) << ", alpha_deg " << num(o.alpha_deg)
+    std::cerr << "rotorsweep: warning: rom eval: (mach " << g10(o.mach) << ", alpha_deg " << g10(o.alpha_deg)
               << ") lies outside the table's training points; the parameters are those of the nearest edge\n";
 }
 
