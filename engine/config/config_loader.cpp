@@ -463,7 +463,7 @@ std::vector<std::string> config_warnings(const CaseConfig& c) {
   // A closed loop stops when an update would move the control by less than control.update_tol. With the
   // free wake every held run's loads carry the geometry's convergence error; at 1e-3 R it moved the
   // control by 0.003-0.007 per update (mu = 0.30, update_tol 1e-3), and at 2e-4 R the loop converged in
-  // 3-13 updates (README, "Closed-loop HHC").
+  // 3-5 updates at 0.1-2.7 kW (README, "Closed-loop HHC").
   constexpr double kClosedLoopWakeTolerance = 2e-4;
   if (c.control.hhc != HhcMode::none && c.inflow.model == InflowModel::free_wake &&
       c.wake.tolerance > kClosedLoopWakeTolerance) {
