@@ -2,6 +2,7 @@
 // Everything one case reports. Nondimensional quantities follow the seed (force m0 Omega^2 R^2,
 // moment m0 Omega^2 R^3); SI quantities carry their unit in the name.
 #include <Eigen/Core>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,8 +21,10 @@ struct CaseResult {
   double trim_residual_norm = NAN;
   int trim_iterations = 0, trim_jacobian_evaluations = 0, trim_residual_evaluations = 0;
   // Hub loads, frame 1: mean and N_b/rev (DESIGN.md §4 order).
-  Eigen::Matrix<double, 6, 1> hub_mean_nd, hub_mean_si;  // N, N m
-  Eigen::Matrix<double, 12, 1> hub_harmonics_nd, hub_harmonics_si;
+  Eigen::Matrix<double, 6, 1> hub_mean_nd = Eigen::Matrix<double, 6, 1>::Constant(NAN),
+                              hub_mean_si = Eigen::Matrix<double, 6, 1>::Constant(NAN);  // N, N m
+  Eigen::Matrix<double, 12, 1> hub_harmonics_nd = Eigen::Matrix<double, 12, 1>::Constant(NAN),
+                               hub_harmonics_si = Eigen::Matrix<double, 12, 1>::Constant(NAN);
   double vibration_objective_nd = NAN;
   double CT = NAN, thrust_n = NAN, torque_nm = NAN, power_kw = NAN, CP = NAN;
   double tail_power_kw = NAN;

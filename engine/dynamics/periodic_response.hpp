@@ -2,6 +2,7 @@
 // Periodic steady state of the coupled blade, revolution by revolution (DESIGN.md §3): integrate one
 // revolution with CVODE Adams, sample the root loads, sum the phase-shifted blades into hub loads,
 // update the inflow (once per revolution, outside the integrator) and stop when the hub loads repeat.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -42,10 +43,11 @@ struct PeriodicResult {
   double last_change = 0.0;   // the convergence measure of the last revolution
   hub::HubLoads hub;          // nondimensional, frame 1
   hub::RootLoadHistory root;  // the reference blade, frame 2
-  double CT = 0.0;            // mean thrust coefficient
-  double lambda_mean = 0.0;   // mean total inflow ratio
+  // Not a number until a revolution is integrated (a solve that fails in CVODE reports none).
+  double CT = NAN;           // mean thrust coefficient
+  double lambda_mean = NAN;  // mean total inflow ratio
   // Tip flap displacement harmonics of the last revolution (wind-tunnel trim: zero 1/rev flapping).
-  double tip_flap_1c = 0.0, tip_flap_1s = 0.0;
+  double tip_flap_1c = NAN, tip_flap_1s = NAN;
   long steps = 0, rhs_evaluations = 0;
 };
 

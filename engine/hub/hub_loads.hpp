@@ -5,6 +5,7 @@
 // psi_k (B.2) and summed.
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <vector>
 
 namespace rs::hub {
@@ -17,11 +18,16 @@ struct RootLoadHistory {
   std::array<std::vector<double>, 6> frame2;
 };
 
+// Not a number until sum_blades() fills it: a periodic solve that fails reports no loads (JSON null),
+// not zeros or whatever the memory held.
 struct HubLoads {
   std::array<std::vector<double>, 6> frame1;  // summed hub loads Fx Fy Fz Mx My Mz vs psi, frame "1"
-  Eigen::Matrix<double, 6, 1> mean;           // Fx Fy Fz Mx My Mz
-  Eigen::Matrix<double, 12, 1> harmonics;     // N_b/rev: Fx c s, Fy c s, Fz c s, Mx c s, My c s, Mz c s
-  double vibration_objective = 0.0;           // J = z' Q z over `harmonics` (DESIGN §4); sqrt(J) on request
+  Eigen::Matrix<double, 6, 1> mean =          // Fx Fy Fz Mx My Mz
+      Eigen::Matrix<double, 6, 1>::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Matrix<double, 12, 1> harmonics =  // N_b/rev: Fx c s, Fy c s, Fz c s, Mx c s, My c s, Mz c s
+      Eigen::Matrix<double, 12, 1>::Constant(std::numeric_limits<double>::quiet_NaN());
+  double vibration_objective =  // J = z' Q z over `harmonics` (DESIGN §4); sqrt(J) on request
+      std::numeric_limits<double>::quiet_NaN();
 };
 
 // Throws std::invalid_argument when blades < 1, sizes disagree with n, psi is not equally spaced over one

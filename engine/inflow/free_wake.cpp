@@ -112,14 +112,27 @@ void FreeWakeInflow::initial_state(double CW, double* state) const {
     std::copy(state_.begin(), state_.end(), state);
     return;
   }
-  // Uniform circulation carrying the weight: C_T = N_b / pi int Gamma r dr (Kutta-Joukowski).
+  // A circulation carrying the weight, C_T = N_b / pi int Gamma r dr (Kutta-Joukowski), of the
+  // shape Gamma ~ r F(r) (a blade at constant angle of attack, with Prandtl's tip loss F at the
+  // hover inflow sqrt(C_T / 2)). The shape matters: the first trim's wake is built from it, and a
+  // span-wise constant circulation has no definite peak (trail_structure takes the first of equal
+  // ones, the root station), so its tip vortex would carry the trimmed blade's root circulation. In
+  // hover that wake induced 0.021 against momentum theory's 0.050, and the first relaxation's jump to
+  // the true structure left a periodic response CVODE could not find.
   const int J = grid_.J, M = grid_.M;
-  double rdr = 0.0;
-  for (int i = 0; i < M; ++i) rdr += setup_.stations[i] * setup_.station_weights[i];
-  const double g0 = std::numbers::pi * CW / (setup_.blades * rdr);
+  const double lambda_h = std::sqrt(std::max(CW, 1e-6) / 2.0);
+  std::vector<double> shape(M);
+  double moment = 0.0;
+  for (int i = 0; i < M; ++i) {
+    const double r = setup_.stations[i];
+    const double f = setup_.blades * (1.0 - r) / (2.0 * lambda_h);
+    shape[i] = r * (2.0 / std::numbers::pi) * std::acos(std::exp(-f));
+    moment += shape[i] * r * setup_.station_weights[i];
+  }
+  const double g0 = std::numbers::pi * CW / (setup_.blades * moment);
   for (int j = 0; j < J; ++j)
     for (int i = 0; i < M; ++i) {
-      state[j * M + i] = g0;
+      state[j * M + i] = g0 * shape[i];
       state[J * M + j * M + i] = setup_.stations[i] * std::sin(setup_.precone);
     }
 }

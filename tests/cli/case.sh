@@ -52,6 +52,15 @@ python3 -c "import json,sys; d=json.load(open('$TMP/c.json')); assert d['converg
 "$BIN" case --json --set solver.max_case_seconds=0.1 >"$TMP/d.json" 2>/dev/null
 [ $? -eq 3 ] || fail "time-limited case did not exit 3"
 grep -q "time limit" "$TMP/d.json" || fail "time-limit reason missing: $(cat "$TMP/d.json")"
+# It computed no loads, so it reports none (null), not zeros or uninitialised memory.
+python3 - "$TMP/d.json" <<'PY' || fail "a failed case reported loads: $(cat "$TMP/d.json")"
+import json, sys
+d = json.load(open(sys.argv[1]))
+h = d["hub"]
+values = h["harmonics_nd"] + h["harmonics_si"] + h["mean_nd"] + h["mean_si"]
+values += [h["vibration_objective_nd"], d["CT"], d["thrust_n"], d["power_kw"]]
+assert all(v is None for v in values), values
+PY
 
 # Bad input: status 2, a message naming the key, nothing on stdout.
 "$BIN" case --set rotor.radus=5 >"$TMP/out" 2>"$TMP/err"

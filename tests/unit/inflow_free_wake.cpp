@@ -207,6 +207,37 @@ TEST(WakeLattice, FieldIsContinuousWhenTwoMaximaTradePlaces) {
   EXPECT_LT(diff, 1e-6 * scale);  // ...and the field does not
 }
 
+// The state a case starts from when nothing better is known: it carries the weight, and its
+// circulation has one definite peak near the tip, where the tip vortex is released. (A span-wise
+// constant start made the first trim's tip vortex carry the trimmed root circulation: in a coupled
+// hover case its wake induced 0.021 against momentum theory's 0.050.)
+TEST(FreeWake, InitialStateCarriesTheWeightWithAPeakNearTheTip) {
+  constexpr double CW = 0.005;
+  const WakeSetup setup = bo105_setup(0.5);
+  FreeWakeInflow wake(setup);
+  const int J = wake.grid().J, M = wake.grid().M;
+  std::vector<double> st(wake.state_size());
+  wake.initial_state(CW, st.data());
+  // Kutta-Joukowski: C_T = N_b / pi int Gamma r dr at every wake step.
+  for (int j = 0; j < J; ++j) {
+    double ct = 0.0;
+    for (int i = 0; i < M; ++i) ct += st[j * M + i] * setup.stations[i] * setup.station_weights[i];
+    EXPECT_NEAR(ct * setup.blades / std::numbers::pi, CW, 1e-12 * CW) << j;
+  }
+  // Gamma ~ r F(r) with Prandtl's F at lambda = sqrt(C_W / 2) = 0.05, N_b = 4: by hand its maximum is
+  // at r = 0.92 (r F = 0.896 there, 0.889 at 0.90, 0.868 at 0.95).
+  wake.update({0.0, 0.0}, st.data());
+  const FreeWakeState e = wake.export_state();
+  for (int j = 0; j < J; ++j) {
+    const TrailStructure& t = e.structure[j];
+    EXPECT_FALSE(t.dual);
+    EXPECT_NEAR(setup.stations[t.peak], 0.92, 0.03) << j;
+    EXPECT_GT(t.node[M], setup.stations[t.peak]) << j;  // released outboard of the peak
+  }
+  // The first wake (undistorted, descending at the momentum inflow) induces that inflow.
+  EXPECT_NEAR(wake.lambda_induced_mean(), std::sqrt(CW / 2.0), 0.1 * std::sqrt(CW / 2.0));
+}
+
 double landgrebe_radius(double CT, double age) {
   const double A = 0.78, L = 0.145 + 27.0 * CT;
   return A + (1.0 - A) * std::exp(-L * age);
@@ -216,10 +247,19 @@ double landgrebe_radius(double CT, double age) {
 // relaxed wake serves all the checks below (one test: ctest runs each test in its own process).
 TEST(HoverWake, MatchesMomentumTheoryAndLandgrebe) {
   constexpr double CT = 0.005;
-  FreeWakeInflow wake(bo105_setup(0.5));
+  const WakeSetup setup = bo105_setup(0.5);
+  FreeWakeInflow wake(setup);
   {
+    // Constant circulation carrying C_T = N_b / pi int Gamma r dr, blades at their precone height.
+    const int J = wake.grid().J, M = wake.grid().M;
+    double rdr = 0.0;
+    for (int i = 0; i < M; ++i) rdr += setup.stations[i] * setup.station_weights[i];
     std::vector<double> st(wake.state_size());
-    wake.initial_state(CT, st.data());
+    for (int j = 0; j < J; ++j)
+      for (int i = 0; i < M; ++i) {
+        st[j * M + i] = std::numbers::pi * CT / (setup.blades * rdr);
+        st[J * M + j * M + i] = setup.stations[i] * std::sin(setup.precone);
+      }
     wake.update({0.0, 0.0}, st.data());
   }
   GeometryStep last;
