@@ -19,8 +19,12 @@ class CvodeSolver {
     bdf_diag,  // BDF with a diagonal difference-quotient Jacobian (CVDiag): the fast aerodynamic
                // lag states are stiff but uncoupled from each other, so their decay is on the diagonal
   };
+  // max_steps bounds the steps of one advance() (the periodic solver advances one output sample,
+  // 5 deg at 72 samples per revolution, in 4-7 steps). 20 000 is ~3000x that: a sample needing more
+  // is a response that does not converge, and failing there costs less than a minute, not ten (the
+  // free-wake hover case, README; 200 000 before, with bit-identical converged cases).
   CvodeSolver(int n, Rhs rhs, double rtol, double atol, Method method = Method::adams,
-              long max_steps = 200000);
+              long max_steps = 20000);
   ~CvodeSolver();
   CvodeSolver(const CvodeSolver&) = delete;
   CvodeSolver& operator=(const CvodeSolver&) = delete;
