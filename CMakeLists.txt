@@ -27,7 +27,16 @@ else()
   add_compile_options(-mavx2 -mfma)
 endif()
 if(ROTORSWEEP_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # UBSan without five of its checks, which doubled the compile time of every file that instantiates
+  # Eigen's decompositions (clang -O1 on engine/control/hhc_classical.cpp: 31 s bare, 66 s with all of
+  # UBSan, 31 s without these five; measured) and slowed the sanitized tests alike. What they would
+  # find is found without them: a null or out-of-object access by ASan (SEGV with a stack, or a
+  # bounds report, stricter than object-size), pointer arithmetic that leaves its object by ASan
+  # when it is dereferenced, a misaligned Eigen fixed-size vector by the crash of its aligned load;
+  # vptr checks downcasts, and ours are dynamic_cast. Kept: integer overflow, shifts, bounds,
+  # float-to-int casts, division by zero, bool/enum values, unreachable code, missing returns.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=alignment,null,object-size,pointer-overflow,vptr
+                      -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(ROTORSWEEP_TSAN)

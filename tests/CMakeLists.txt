@@ -20,6 +20,18 @@ endforeach()
 add_custom_target(unit_tests DEPENDS ${RS_UNIT_TEST_TARGETS})
 rs_pch_group(rs_pch_tests HEADERS ${RS_PCH_STD} <Eigen/Dense> <gtest/gtest.h> LINKS Eigen3::Eigen GTest::gtest)
 rs_use_pch(rs_pch_tests ${RS_UNIT_TEST_TARGETS})
+# A test file's own code (set-ups, assertions, reference formulas) is compiled at -O1 in every build
+# type; the engine libraries it links keep the build's optimisation (Release: -O3), so what is tested
+# is what users run. At -O3 the test files were 45 % of a Release build's compile time
+# (test_control_saturation: 48 s of CPU at -O3, 36 s at -O1; measured). The precompiled header
+# shares their flags.
+set(RS_TEST_OPT -O1)
+foreach(t ${RS_UNIT_TEST_TARGETS})
+  target_compile_options(${t} PRIVATE ${RS_TEST_OPT})
+endforeach()
+if(ROTORSWEEP_PCH)
+  target_compile_options(rs_pch_tests PRIVATE ${RS_TEST_OPT})
+endif()
 
 # Command-line tests run the real binary (exit codes, JSON, messages): tests/cli/<name>.sh BIN SRC.
 # A script whose header says "# ctest label: sweep" also gets the label `sweep`: the sweep runner's

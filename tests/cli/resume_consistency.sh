@@ -22,7 +22,11 @@ SRC=$(cd "${2:-.}" && pwd)
 . "$SRC/tests/support/fast_sweep.sh"
 cd "$TMP"
 
-write_fast_spec fast.toml
+# The sanitizer builds run a point ~4x (ASan) to ~8x (TSan) slower than Release, so scripts/test gives
+# them 5000 points (RS_RESUME_TEST_POINTS): a run still outlasts the longest kill delay below (0.4 s)
+# several times over, and each of the ~15 whole runs costs a quarter.
+points=${RS_RESUME_TEST_POINTS:-20000}
+write_fast_spec fast.toml "$points"
 "$BIN" run fast.toml -o ref.h5 >/dev/null 2>ref.err || fail "reference run exited $?: $(cat ref.err)"
 same_as_ref() { same_cube ref.h5 "$1"; }
 leftovers() {  # $1: cube; prints what a finished run must not leave beside it
@@ -112,7 +116,7 @@ grep -q "starting a new run" n.err || fail "no word of a new run: $(cat n.err)"
 # The cube deleted: every case is computed again.
 rm n.h5
 "$BIN" run fast.toml -o n.h5 --resume --events del.jsonl >/dev/null 2>n.err || fail "resume of a deleted cube exited $?"
-[ "$(grep -c '"event": "started"' del.jsonl)" -eq 20000 ] || fail "a deleted cube: not every case recomputed"
+[ "$(grep -c '"event": "started"' del.jsonl)" -eq "$points" ] || fail "a deleted cube: not every case recomputed"
 same_as_ref n.h5 || fail "resume of a deleted cube"
 
 # An older copy of the cube: the cases it lacks are recomputed, and only those.

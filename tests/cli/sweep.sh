@@ -13,17 +13,23 @@ trap 'rm -rf "$TMP"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 PY=/usr/bin/python3
 
-# Cheap case settings (loose tolerances, 8 aerodynamic stations) keep this test short; the engine is the same.
-cat >"$TMP/spec.toml" <<'TOML'
+# Cheap case settings keep this test short (loose tolerances, 5 aerodynamic stations, 36 azimuth steps,
+# 2 flap, 1 lag and 1 torsion mode, attached flow; ~0.6 s a case against ~1.3 s with 8 stations and the
+# defaults, and 2.8 s against 4.9 s under ThreadSanitizer): what is tested is the runner, and the engine
+# is the same. CHEAP is the [base] table of every spec here and the --set options of every `case`.
+CHEAP=(solver.periodic_tol=1e-3 solver.trim_tol=1e-3 aero.stations=5 solver.steps_per_rev=36
+       blade.flap_modes=2 blade.lag_modes=1 blade.torsion_modes=1 aero.dynamic_stall=false)
+cheap_base() { local kv; for kv in "${CHEAP[@]}"; do echo "${kv%%=*} = ${kv#*=}"; done; }
+cheap_sets=()
+for kv in "${CHEAP[@]}"; do cheap_sets+=(--set "$kv"); done
+cat >"$TMP/spec.toml" <<TOML
 [sweep]
 name = "test-grid"
 study = "baseline"
 output = "grid.h5"
 
 [base]
-solver.periodic_tol = 1e-3
-solver.trim_tol = 1e-3
-aero.stations = 8
+$(cheap_base)
 
 [axes]
 "flight.mu" = [0.25, 0.3, 2.0]
@@ -36,8 +42,7 @@ grep -q "6" plan.txt || fail "plan does not show 6 cases: $(cat plan.txt)"
 
 "$BIN" run spec.toml --threads 2 -o t2.h5 --events ev.jsonl >run.out 2>run.err || fail "run exited $?: $(cat run.err)"
 "$BIN" run spec.toml --threads 1 -o t1.h5 >/dev/null 2>&1 || fail "run --threads 1 exited $?"
-"$BIN" case --json --set flight.mu=0.3 --set flight.CW=0.0055 --set solver.periodic_tol=1e-3 --set aero.stations=8 \
-  --set solver.trim_tol=1e-3 >case.json || fail "case exited $?"
+"$BIN" case --json --set flight.mu=0.3 --set flight.CW=0.0055 "${cheap_sets[@]}" >case.json || fail "case exited $?"
 ncdump -h t2.h5 >ncdump.txt 2>&1 || fail "ncdump -h failed: $(head -5 ncdump.txt)"
 grep -q "hub_loads_4p_nd" ncdump.txt || fail "ncdump does not list hub_loads_4p_nd"
 
@@ -85,14 +90,12 @@ grep -q '"event": "finished"' ev.jsonl || fail "no finished event in the events 
 [ "$(grep -c '"event": "started"' rf.jsonl)" -eq 2 ] || fail "--rerun-failed did not recompute exactly the 2 failed cases"
 
 # A sampled design: a `case` dimension with the inputs as coordinates.
-cat >lhs.toml <<'TOML'
+cat >lhs.toml <<TOML
 [sweep]
 name = "test-lhs"
 study = "baseline"
 [base]
-solver.periodic_tol = 1e-3
-solver.trim_tol = 1e-3
-aero.stations = 8
+$(cheap_base)
 [axes]
 "flight.mu" = [0.2, 0.3]
 [sampling]
@@ -151,14 +154,12 @@ grep -q "ok 4" inspect.txt && grep -q "failed 1\|failed 2" inspect.txt || fail "
 # single-case command prints; the others start from it (fewer revolutions than the same point run
 # alone, and the same trim within the trim tolerance). --threads 1 and 2 and kill -9 + --resume give
 # the same cube. References: independent `rotorsweep case` runs, the run-to-run identity.
-cat >prereq.toml <<'TOML'
+cat >prereq.toml <<TOML
 [sweep]
 name = "test-prereq"
 study = "baseline"
 [base]
-solver.periodic_tol = 1e-3
-solver.trim_tol = 1e-3
-aero.stations = 8
+$(cheap_base)
 [axes]
 "flight.mu" = [0.25, 0.3]
 "blade.torsion_frequency" = [3.17, 3.5]
@@ -170,10 +171,9 @@ grep -q "shared prerequisites: 2 of 2 distinct flight conditions" pplan.txt &&
 grep -q "shared prerequisites: 2 computed this run (0 failed or impossible); cases committed: 2 were one, 2 started from one, 0 from the default guess as theirs failed, 0 shared none" prun.err ||
   fail "prereq summary: $(cat prun.err)"
 "$BIN" run prereq.toml --threads 1 -o p1.h5 >/dev/null 2>&1 || fail "prereq run --threads 1 exited $?"
-"$BIN" case --json --set flight.mu=0.3 --set solver.periodic_tol=1e-3 --set aero.stations=8 --set solver.trim_tol=1e-3 >pown.json ||
+"$BIN" case --json --set flight.mu=0.3 "${cheap_sets[@]}" >pown.json ||
   fail "case exited $?"
-"$BIN" case --json --set flight.mu=0.3 --set blade.torsion_frequency=3.5 --set solver.periodic_tol=1e-3 --set aero.stations=8 \
-  --set solver.trim_tol=1e-3 >palone.json || fail "case exited $?"
+"$BIN" case --json --set flight.mu=0.3 --set blade.torsion_frequency=3.5 "${cheap_sets[@]}" >palone.json || fail "case exited $?"
 $PY - <<'PY' || fail "shared prerequisites"
 import json
 import numpy as np, xarray as xr
@@ -224,14 +224,12 @@ PY
 
 # A prerequisite that fails (3 revolutions are too few) fails the case that is it and leaves the other
 # to start from the default guess, which says so; that case is then exactly the single case run alone.
-cat >pfail.toml <<'TOML'
+cat >pfail.toml <<TOML
 [sweep]
 name = "test-prereq-fails"
 study = "baseline"
 [base]
-solver.periodic_tol = 1e-3
-solver.trim_tol = 1e-3
-aero.stations = 8
+$(cheap_base)
 solver.max_revolutions = 3
 [axes]
 "flight.mu" = [0.3]

@@ -3,13 +3,13 @@
 # commits a whole cube in about a second, and the comparison of a cube with its uninterrupted
 # reference. Needs BIN and PY.
 
-# Writes the spec to $1.
+# Writes the spec to $1, with $2 points (default 20 000).
 write_fast_spec() {
-  cat >"$1" <<'TOML'
+  cat >"$1" <<TOML
 [sweep]
 name = "fast"
 [axes]
-"flight.mu" = {start = 1.0, stop = 2.0, num = 20000}
+"flight.mu" = {start = 1.0, stop = 2.0, num = ${2:-20000}}
 TOML
 }
 
