@@ -7,7 +7,7 @@
 # for the tests, where only the kernels' tests do not link Eigen). A file that forgets a header still
 # builds with the groups, so a build with -DROTORSWEEP_PCH=OFF is the check that a file includes what
 # it uses: scripts/test --sanitize builds its ThreadSanitizer build so, which covers the engine, the
-# runner and the command (not the tests or the benchmarks).
+# runner and the command as one unit (sweeps/CMakeLists.txt says why), not the tests or the benchmarks.
 option(ROTORSWEEP_PCH "Precompile the standard-library, Eigen and GoogleTest headers" ON)
 
 set(RS_PCH_STD <algorithm> <array> <cmath> <cstddef> <cstdint> <limits> <memory> <numbers> <optional>

@@ -9,8 +9,8 @@ add_dependencies(rotorsweep version_header)
 rs_use_pch(rs_pch_engine rotorsweep)
 # Every cli/ file includes CLI11, whose header compiles its validator objects and parser into each
 # translation unit (g++ -O3 on a file holding only the #include: 16.6 s, 5.8 s of it parsing). Built as
-# one unit, the command costs 45 s of CPU instead of 166 s (measured here). Without precompiled headers
-# (the include check, cmake/precompiled_headers.cmake) each file is still compiled on its own.
-if(ROTORSWEEP_PCH)
-  set_target_properties(rotorsweep PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
-endif()
+# one unit, the command costs 45 s of CPU instead of 166 s (measured here; in the ThreadSanitizer build
+# without precompiled headers, the include check, 208 s for its 7 files on their own). The include
+# check therefore sees the command as one unit: a cli/ file may lean on an earlier one's includes, and
+# on the standard library, which CLI11 includes for all of them anyway.
+set_target_properties(rotorsweep PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)

@@ -14,7 +14,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 PY=/usr/bin/python3
 
 # Cheap case settings keep this test short (loose tolerances, 5 aerodynamic stations, 36 azimuth steps,
-# 2 flap, 1 lag and 1 torsion mode, attached flow; ~0.6 s a case against ~1.3 s with 8 stations and the
+# 2 flap, 1 lag and 1 torsion mode, attached flow; ~0.7 s a case against ~1.3 s with 8 stations and the
 # defaults, and 2.8 s against 4.9 s under ThreadSanitizer): what is tested is the runner, and the engine
 # is the same. CHEAP is the [base] table of every spec here and the --set options of every `case`.
 CHEAP=(solver.periodic_tol=1e-3 solver.trim_tol=1e-3 aero.stations=5 solver.steps_per_rev=36
