@@ -12,6 +12,8 @@ option(ROTORSWEEP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSan
 option(ROTORSWEEP_TSAN "Build with ThreadSanitizer (clang; oneTBB's headers uninstrumented)" OFF)
 option(ROTORSWEEP_NATIVE "Compile for the host CPU (-march=native); off gives a portable AVX2 build" OFF)
 option(ROTORSWEEP_TESTS "Build the test suite" ON)
+# A test file's own code is compiled at -O1 in every build type (tests/CMakeLists.txt says why).
+set(RS_TEST_COMPILE_OPTIONS -O1)
 
 add_compile_options(-Wall -Wextra)
 # No implicit fused multiply-adds: gcc contracts a * b + c across statements by default (-ffp-contract=fast),

@@ -16,7 +16,7 @@ if(RS_SCHEMA_SOURCES)
     include(GoogleTest)
     add_executable(test_results_cube ${CMAKE_SOURCE_DIR}/tests/unit_results/cube_writer.cpp)
     target_link_libraries(test_results_cube PRIVATE rs_results_schema GTest::gtest_main)
-    target_compile_options(test_results_cube PRIVATE -O1)  # as every test file: tests/CMakeLists.txt
+    target_compile_options(test_results_cube PRIVATE ${RS_TEST_COMPILE_OPTIONS})
     gtest_discover_tests(test_results_cube DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
     add_test(NAME cube.xarray_interop
              COMMAND bash ${CMAKE_SOURCE_DIR}/tests/unit_results/xarray_interop.sh $<TARGET_FILE:cube_demo>)

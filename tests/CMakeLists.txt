@@ -25,12 +25,11 @@ rs_use_pch(rs_pch_tests ${RS_UNIT_TEST_TARGETS})
 # is what users run. At -O3 the test files were 45 % of a Release build's compile time
 # (test_control_saturation: 48 s of CPU at -O3, 36 s at -O1; measured). The precompiled header
 # shares their flags.
-set(RS_TEST_OPT -O1)
 foreach(t ${RS_UNIT_TEST_TARGETS})
-  target_compile_options(${t} PRIVATE ${RS_TEST_OPT})
+  target_compile_options(${t} PRIVATE ${RS_TEST_COMPILE_OPTIONS})
 endforeach()
 if(ROTORSWEEP_PCH)
-  target_compile_options(rs_pch_tests PRIVATE ${RS_TEST_OPT})
+  target_compile_options(rs_pch_tests PRIVATE ${RS_TEST_COMPILE_OPTIONS})
 endif()
 
 # Command-line tests run the real binary (exit codes, JSON, messages): tests/cli/<name>.sh BIN SRC.
