@@ -46,14 +46,6 @@ constexpr int kMaxNodes = 1001;            // per axis
 constexpr double kMaxTotalNodes = 250000;  // nodes in all
 constexpr const char* kBuiltinName = "built-in reconstruction";
 
-[[noreturn]] void fail(const std::string& src, int line, const std::string& col, const std::string& what) {
-  csv_fail(src, line, col, what);
-}
-
-std::string num(double v) {
-  return csv_number(v);
-}
-
 // Uniform axis covering [lo, hi] with spacing <= step (one node when lo == hi).
 int axis_nodes(double lo, double hi, double step) {
   if (!(hi > lo)) return 1;
@@ -104,17 +96,20 @@ AfcSchedule AfcSchedule::parse(const std::string& csv_text, const std::string& s
   for (std::size_t r = 0; r < csv.rows.size(); ++r) {
     std::array<double, kColumns> v{};
     std::copy(csv.rows[r].begin(), csv.rows[r].end(), v.begin());
-    if (!(v[0] > 0.0 && v[0] < 1.0)) fail(src, row_line[r], kNames[0], "must be in (0, 1), got " + num(v[0]));
+    if (!(v[0] > 0.0 && v[0] < 1.0))
+      csv_fail(src, row_line[r], kNames[0], "must be in (0, 1), got " + csv_number(v[0]));
     for (int c = 2 + kAfcChannels; c < kColumns; ++c)
-      if (!(v[c] > 0.0)) fail(src, row_line[r], kNames[c], "time constants must be > 0, got " + num(v[c]));
+      if (!(v[c] > 0.0))
+        csv_fail(src, row_line[r], kNames[c], "time constants must be > 0, got " + csv_number(v[c]));
     rows.push_back(v);
   }
-  if (header_line == 0) fail(src, lineno, "", "no header line (expected " + std::string(kNames[0]) + ",...)");
+  if (header_line == 0)
+    csv_fail(src, lineno, "", "no header line (expected " + std::string(kNames[0]) + ",...)");
   const int n = static_cast<int>(rows.size());
   if (n < 3)
-    fail(src, lineno, "",
-         std::to_string(n) + " training point" + (n == 1 ? "" : "s") + " after the header of line " +
-             std::to_string(header_line) + "; at least 3 are needed");
+    csv_fail(src, lineno, "",
+             std::to_string(n) + " training point" + (n == 1 ? "" : "s") + " after the header of line " +
+                 std::to_string(header_line) + "; at least 3 are needed");
 
   Eigen::MatrixXd x(n, 2);
   for (int i = 0; i < n; ++i) x.row(i) << rows[i][0], rows[i][1];
@@ -125,9 +120,9 @@ AfcSchedule AfcSchedule::parse(const std::string& csv_text, const std::string& s
       bool same = true;
       for (int k = 0; k < 2; ++k) same = same && std::abs(x(i, k) - x(j, k)) <= 1e-9 * (hi(k) - lo(k));
       if (same)
-        fail(src, row_line[j], "",
-             "columns 'mach', 'alpha_deg': training point (" + num(x(j, 0)) + ", " + num(x(j, 1)) +
-                 ") repeats line " + std::to_string(row_line[i]));
+        csv_fail(src, row_line[j], "",
+                 "columns 'mach', 'alpha_deg': training point (" + csv_number(x(j, 0)) + ", " +
+                     csv_number(x(j, 1)) + ") repeats line " + std::to_string(row_line[i]));
     }
 
   AfcSchedule s;
@@ -164,7 +159,7 @@ AfcSchedule AfcSchedule::parse(const std::string& csv_text, const std::string& s
     try {
       g = Kriging::fit(x, y).predict_grid(gm, ga);
     } catch (const std::invalid_argument& e) {
-      fail(src, header_line, kNames[2 + q], std::string("cannot fit the Kriging model: ") + e.what());
+      csv_fail(src, header_line, kNames[2 + q], std::string("cannot fit the Kriging model: ") + e.what());
     }
     for (int j = 0; j < I.na; ++j)
       for (int i = 0; i < I.nm; ++i)

@@ -24,14 +24,6 @@ constexpr const char* kBuiltinCsv =
     "mach,dcl_full,dcm_full,dcd_full\n"
     "0.3,0.30,-0.06,0.005\n";
 
-[[noreturn]] void fail(const std::string& src, int line, const std::string& col, const std::string& what) {
-  csv_fail(src, line, col, what);
-}
-
-std::string num(double v) {
-  return csv_number(v);
-}
-
 }  // namespace
 
 MicroflapTable MicroflapTable::load(const std::string& path) {
@@ -53,17 +45,19 @@ MicroflapTable MicroflapTable::parse(const std::string& csv_text, const std::str
   for (std::size_t r = 0; r < csv.rows.size(); ++r) {
     const std::vector<double>& v = csv.rows[r];
     const int line = csv.lines[r];
-    if (!(v[0] >= 0.0 && v[0] < 1.0)) fail(src, line, kNames[0], "must be in [0, 1), got " + num(v[0]));
+    if (!(v[0] >= 0.0 && v[0] < 1.0))
+      csv_fail(src, line, kNames[0], "must be in [0, 1), got " + csv_number(v[0]));
     if (!t.mach_.empty() && !(v[0] > t.mach_.back()))
-      fail(src, line, kNames[0],
-           "must increase from row to row: " + num(v[0]) + " follows " + num(t.mach_.back()) + " of line " +
-               std::to_string(csv.lines[r - 1]));
+      csv_fail(src, line, kNames[0],
+               "must increase from row to row: " + csv_number(v[0]) + " follows " +
+                   csv_number(t.mach_.back()) + " of line " + std::to_string(csv.lines[r - 1]));
     t.mach_.push_back(v[0]);
     t.inc_.push_back({v[1], v[2], v[3]});
   }
-  if (header_line == 0) fail(src, lineno, "", "no header line (expected mach,dcl_full,dcm_full,dcd_full)");
+  if (header_line == 0)
+    csv_fail(src, lineno, "", "no header line (expected mach,dcl_full,dcm_full,dcd_full)");
   if (t.mach_.empty())
-    fail(src, lineno, "", "no rows after the header of line " + std::to_string(header_line));
+    csv_fail(src, lineno, "", "no rows after the header of line " + std::to_string(header_line));
   return t;
 }
 

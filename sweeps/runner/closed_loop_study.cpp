@@ -11,16 +11,10 @@
 #include "engine/case/control_runs.hpp"
 #include "engine/case/run_case.hpp"
 #include "sweeps/runner/tsan_annotations.hpp"
+#include "sweeps/runner/wall_clock.hpp"
 #include "sweeps/spec/sensitivity_points.hpp"
 
 namespace rs::runner {
-namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
 
 void identify_sensitivity(Prerequisite& p, actuators::TableCache* tables) {
   if (!p.error.empty() || !p.result) return;

@@ -6,13 +6,10 @@
 
 #include "engine/case/run_case.hpp"
 #include "sweeps/runner/open_loop_schema.hpp"
+#include "sweeps/runner/wall_clock.hpp"
 
 namespace rs::runner {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // run_case with up to `retry` extra attempts. A case is a pure function of its inputs: a retry only
 // helps after a transient failure (e.g. memory), so it repeats the same computation.

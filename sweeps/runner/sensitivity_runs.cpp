@@ -6,6 +6,7 @@
 #include "engine/case/run_case.hpp"
 #include "engine/config/config_loader.hpp"
 #include "engine/control/control_layout.hpp"
+#include "sweeps/runner/wall_clock.hpp"
 
 namespace rs::runner {
 namespace {
@@ -51,7 +52,7 @@ RunOutcome compute_sensitivity_run(std::size_t case_id, const Prerequisite& p, s
   if (!o.ok)
     o.error =
         "perturbed run " + std::to_string(run + 1) + " of case " + std::to_string(case_id) + ": " + o.error;
-  o.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  o.wall_s = seconds_since(t0);
   return o;
 }
 
