@@ -12,8 +12,8 @@ option(ROTORSWEEP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSan
 option(ROTORSWEEP_TSAN "Build with ThreadSanitizer (clang; oneTBB's headers uninstrumented)" OFF)
 option(ROTORSWEEP_NATIVE "Compile for the host CPU (-march=native); off gives a portable AVX2 build" OFF)
 option(ROTORSWEEP_TESTS "Build the test suite" ON)
-# A test file's own code is compiled at -O1 in every build type (tests/CMakeLists.txt says why).
-set(RS_TEST_COMPILE_OPTIONS -O1)
+# A test file's own code is compiled at -O0 in every build type (tests/CMakeLists.txt says why).
+set(RS_TEST_COMPILE_OPTIONS -O0)
 
 add_compile_options(-Wall -Wextra)
 # No implicit fused multiply-adds: gcc contracts a * b + c across statements by default (-ffp-contract=fast),
@@ -40,6 +40,13 @@ if(ROTORSWEEP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=alignment,null,object-size,pointer-overflow,vptr
                       -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # ASan checks as calls into its runtime instead of inline code, for the targets whose compile time is
+  # code generation and whose run time in the tests is small: the configuration and sweep layers, the
+  # cube, the command and the test files (not the physics they test). Inline checks made
+  # sweeps/spec/sweep_spec.cpp take 27 s (clang -O1), calls 15.5 s, no ASan 13.8 s; in the physics
+  # the calls doubled the tests' time (ASan unit and sweep tests: 278 s against 125 s; measured).
+  set(RS_ASAN_CALL_CHECKS "SHELL:-mllvm -asan-instrumentation-with-call-threshold=0")
+  list(APPEND RS_TEST_COMPILE_OPTIONS ${RS_ASAN_CALL_CHECKS})
 endif()
 if(ROTORSWEEP_TSAN)
   # Debian's libtbb is not instrumented: its headers are left out of the instrumentation and the sweep
@@ -83,6 +90,11 @@ add_subdirectory(engine)
 add_subdirectory(results_schema)
 add_subdirectory(sweeps)
 add_subdirectory(bench)
+if(RS_ASAN_CALL_CHECKS)
+  foreach(t rs_config rs_sweep rs_runner rs_results_schema rotorsweep)
+    target_compile_options(${t} PRIVATE ${RS_ASAN_CALL_CHECKS})
+  endforeach()
+endif()
 if(ROTORSWEEP_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -20,11 +20,12 @@ endforeach()
 add_custom_target(unit_tests DEPENDS ${RS_UNIT_TEST_TARGETS})
 rs_pch_group(rs_pch_tests HEADERS ${RS_PCH_STD} <Eigen/Dense> <gtest/gtest.h> LINKS Eigen3::Eigen GTest::gtest)
 rs_use_pch(rs_pch_tests ${RS_UNIT_TEST_TARGETS})
-# A test file's own code (set-ups, assertions, reference formulas) is compiled at -O1 in every build
+# A test file's own code (set-ups, assertions, reference formulas) is compiled at -O0 in every build
 # type; the engine libraries it links keep the build's optimisation (Release: -O3), so what is tested
 # is what users run. At -O3 the test files were 45 % of a Release build's compile time
-# (test_control_saturation: 48 s of CPU at -O3, 36 s at -O1; measured). The precompiled header
-# shares their flags.
+# (test_control_saturation: 48 s of CPU at -O3, 36 s at -O1). Release, the unit tests' build: 172 s
+# at -O1, 150 s at -O0; their run: 39 s and 37 s (measured in one session). In the ASan build they
+# also take ASan's checks as calls (CMakeLists.txt). The precompiled header shares their flags.
 foreach(t ${RS_UNIT_TEST_TARGETS})
   target_compile_options(${t} PRIVATE ${RS_TEST_COMPILE_OPTIONS})
 endforeach()

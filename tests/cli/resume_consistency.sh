@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A resume starts from what is really on disk. A sweep of 20 000 instantly failing points (mu >= 1)
+# A resume starts from what is really on disk. A sweep of 10 000 instantly failing points (mu >= 1)
 # writes and commits fast enough to be killed, replaced and resumed many times in a few seconds; the
 # reference for every check is the same spec run once without interruption (the run-to-run identity:
 # a case is a pure function of its configuration).
@@ -22,10 +22,10 @@ SRC=$(cd "${2:-.}" && pwd)
 . "$SRC/tests/support/fast_sweep.sh"
 cd "$TMP"
 
-# The sanitizer builds run a point ~4x (ASan) to ~8x (TSan) slower than Release, so scripts/test gives
-# them 5000 points (RS_RESUME_TEST_POINTS): a run still outlasts the longest kill delay below (0.4 s)
-# several times over, and each of the ~15 whole runs costs a quarter.
-points=${RS_RESUME_TEST_POINTS:-20000}
+# 10 000 points take ~1.1 s in Release (this 2-core VM), nearly three times the longest kill delay
+# below (0.4 s). The sanitizer builds run a point ~4x (ASan) to ~8x (TSan) slower, so scripts/test
+# gives them 5000 (RS_RESUME_TEST_POINTS): a run still outlasts that delay several times over.
+points=${RS_RESUME_TEST_POINTS:-10000}
 write_fast_spec fast.toml "$points"
 "$BIN" run fast.toml -o ref.h5 >/dev/null 2>ref.err || fail "reference run exited $?: $(cat ref.err)"
 same_as_ref() { same_cube ref.h5 "$1"; }
