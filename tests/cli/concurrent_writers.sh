@@ -79,11 +79,30 @@ for f in w.h5.lock w.h5.snapshot w.h5.reserve; do [ -e $f ] && fail "$f left beh
 grep -q "ok 4" done.txt || fail "the run did not complete: $(cat done.txt)"
 
 # SIGKILL: the kernel drops the lock with the process; the lock file left behind does not block.
-"$BIN" run spec.toml -o k.h5 --threads 1 >/dev/null 2>&1 &
+# This needs only a run that has committed a case and has one left: two cases at the resolution of
+# tests/cli/sweep.sh, cheaper than the watched four (~1.4 s in Release, ~6 s under TSan).
+cat >kill.toml <<'TOML'
+[sweep]
+name = "killed"
+[base]
+solver.periodic_tol = 1e-3
+solver.trim_tol = 1e-3
+aero.stations = 5
+solver.steps_per_rev = 36
+blade.flap_modes = 2
+blade.lag_modes = 1
+blade.torsion_modes = 1
+aero.dynamic_stall = false
+[axes]
+"flight.mu" = [0.2, 0.3]
+TOML
+"$BIN" run kill.toml -o k.h5 --threads 1 >/dev/null 2>&1 &
 pid=$!
 wait_for 60 has_committed k.h5 || fail "the run to kill committed nothing"
 kill -9 $pid
 wait $pid 2>/dev/null
 [ -e k.h5.lock ] || fail "expected the killed run's lock file to be left behind"
-"$BIN" run spec.toml -o k.h5 --resume >/dev/null 2>k.err || fail "resume after a SIGKILL exited $?: $(cat k.err)"
+"$BIN" run kill.toml -o k.h5 --resume >/dev/null 2>k.err || fail "resume after a SIGKILL exited $?: $(cat k.err)"
+"$BIN" inspect k.h5 >k.txt || fail "inspect after the resume"
+grep -q "ok 2" k.txt || fail "the resume did not complete the killed run: $(cat k.txt)"
 exit 0
