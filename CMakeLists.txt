@@ -22,11 +22,16 @@ add_compile_options(-Wall -Wextra)
 # a result is a function of the arithmetic written, the same in the gcc and clang builds; the kernels
 # ask for their FMAs explicitly (xsimd::fma). Measured: no change in the time per revolution.
 add_compile_options(-ffp-contract=off)
+# No FMA instructions at all outside the kernels (kernels/ and bench_biot_savart add -mfma): gcc 12
+# still fuses the products of its vectoriser's complex-arithmetic patterns (vfmaddsub, vfmsubadd)
+# under -ffp-contract=off. Measured in the Release binary: CoupledRhs::evaluate's dual-number products
+# and Eigen's tridiagonal eigensolver (the blade modes); an edit that only moved where cos(precone)
+# was computed changed the results' last bits through them.
 if(ROTORSWEEP_NATIVE)
-  add_compile_options(-march=native)
+  add_compile_options(-march=native -mno-fma)
 else()
-  # xsimd picks its architecture at compile time; AVX2+FMA is the portable floor we target.
-  add_compile_options(-mavx2 -mfma)
+  # xsimd picks its architecture at compile time; AVX2 (+FMA in the kernels) is the portable floor.
+  add_compile_options(-mavx2)
 endif()
 if(ROTORSWEEP_SANITIZE)
   # UBSan without five of its checks, which doubled the compile time of every file that instantiates

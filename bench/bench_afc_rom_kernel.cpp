@@ -10,9 +10,9 @@
 #include <cstring>
 #include <random>
 #include <vector>
-#include <xsimd/xsimd.hpp>
 
 #include "kernels/afc_rom.hpp"
+#include "kernels/simd_archs.hpp"
 #include "rotorsweep/version.hpp"
 
 namespace {
@@ -100,8 +100,10 @@ int main(int argc, char** argv) {
       if (repeat < 1) repeat = 1;
     }
   }
-  std::printf("bench_afc_rom_kernel: xsimd %s, %d doubles per batch (engine built from git %s)\n",
-              xsimd::default_arch::name(), static_cast<int>(xsimd::batch<double>::size), rs::kGitRevision);
+  std::printf(
+      "bench_afc_rom_kernel: kernels for %s (chosen at run time), %d doubles per batch (engine built "
+      "from git %s)\n",
+      rs::kernels::kernel_arch(), rs::kernels::kernel_lanes(), rs::kGitRevision);
   for (int n : {3, 64, 1000}) bench(n, repeat);
   return 0;
 }

@@ -18,12 +18,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <vector>
-#include <xsimd/xsimd.hpp>
 
 #include "engine/aero/onera_stall.hpp"
 #include "engine/aero/section_model.hpp"
 #include "engine/config/case_config.hpp"
 #include "kernels/section_rhs.hpp"
+#include "kernels/simd_archs.hpp"
 #include "rotorsweep/version.hpp"
 
 namespace {
@@ -223,9 +223,9 @@ int main(int argc, char** argv) {
     }
   }
   std::printf(
-      "bench_section_kernel: xsimd arch %s (batch<double> of %zu; this program's compile flags, the "
-      "same as kernels/), best of %d samples, scalar and xsimd alternating (engine built from git %s)\n",
-      xsimd::default_arch::name(), xsimd::batch<double>::size, repeat, rs::kGitRevision);
+      "bench_section_kernel: kernels for %s (chosen at run time; batches of %d doubles), best of %d "
+      "samples, scalar and xsimd alternating (engine built from git %s)\n",
+      rs::kernels::kernel_arch(), rs::kernels::kernel_lanes(), repeat, rs::kGitRevision);
   for (int n : {19, 1000, 1024})
     for (bool full : {false, true}) bench(n, full, repeat);
   return 0;

@@ -9,6 +9,8 @@ set_source_files_properties(${RS_KERNEL_AVX512} PROPERTIES COMPILE_OPTIONS
                             "-mavx512f;-mavx512cd;-mavx512dq;-mavx512bw;-mavx512vl;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")
 if(RS_KERNEL_SOURCES)
   add_library(rs_kernels STATIC ${RS_KERNEL_SOURCES})
+  # The kernels' FMAs are written (xsimd::fma); the build's -mno-fma is for everything else.
+  target_compile_options(rs_kernels PRIVATE -mfma)
   target_include_directories(rs_kernels PUBLIC ${CMAKE_SOURCE_DIR})
   target_link_libraries(rs_kernels PUBLIC xsimd)
 else()
