@@ -14,15 +14,9 @@ Gain lift_row(double w0, double w1) {
   g(0, 1) = w1;
   return g;
 }
-Gain moment_row(double w0, double w1) {
-  Gain g = Gain::Zero();
-  g(1, 0) = w0;
-  g(1, 1) = w1;
-  return g;
-}
 }  // namespace
 
-RfaCoeffs leishman_nguyen_coeffs(double mach, bool quasi_steady_noncirculatory) {
+void leishman_nguyen_coeffs(double mach, bool quasi_steady_noncirculatory, RfaCoeffs& c) {
   const double M = std::clamp(mach, kMachFloor, kMachCeiling);
   const double beta2 = 1.0 - M * M;
   const double beta = std::sqrt(beta2);
@@ -37,48 +31,62 @@ RfaCoeffs leishman_nguyen_coeffs(double mach, bool quasi_steady_noncirculatory) 
   // exp(-t / (K T_I)) with T_I = c/a = 2b/a and t = s b / U is exp(-s / (2 M K)).
   auto nc_rate = [M](double K) { return 1.0 / (2.0 * M * K); };
 
-  RfaCoeffs c;
+  // Every entry is written, most of them zero: the rotor calls this per station per right-hand side
+  // (its divisions are the cost), so only the nonzero gains are computed.
   c.n_lags = 8;
+  c.C0.setZero();
+  c.C1.setZero();
+  for (Gain& e : c.E) e.setZero();
   // Lags 0-1: circulatory lift; 2-3: non-circulatory lift; 4: circulatory pitch-rate moment
   // (b5 = 5); 5-7: non-circulatory moment. 4-7 are the fast ones (see below).
   // Circulatory lift on alpha_3/4 = (W0 + W1)/U: C0 = slope [1, 1], lags -slope A_i [1, 1].
-  c.C0 = lift_row(slope, slope);
+  c.C0(0, 0) = c.C0(0, 1) = slope;
   c.gamma[0] = b1 * beta2;
-  c.E[0] = lift_row(-slope * A1, -slope * A1);
+  c.E[0](0, 0) = c.E[0](0, 1) = -slope * A1;
   c.gamma[1] = b2 * beta2;
-  c.E[1] = lift_row(-slope * A2, -slope * A2);
+  c.E[1](0, 0) = c.E[1](0, 1) = -slope * A2;
   // Non-circulatory normal force: (4/M) phi_alpha per unit alpha = W0/U; (1/M) phi_q per unit
   // q = alphadot c / U = 2 W1 / U.
   c.gamma[2] = nc_rate(K_alpha);
-  c.E[2] = lift_row(4.0 / M, 0.0);
+  c.E[2](0, 0) = 4.0 / M;
   c.gamma[3] = nc_rate(K_q);
-  c.E[3] = lift_row(0.0, 2.0 / M);
+  c.E[3](0, 1) = 2.0 / M;
   // Circulatory pitch-rate moment -(pi/(8 beta)) q (1 - e^{-b5 beta^2 s}); its steady value
   // -(pi/4) W1/U is Theodorsen's quarter-chord pitch damping at M -> 0.
-  c.C0(1, 1) = -kPi / (4.0 * beta);
+  const double pitch_damping = kPi / (4.0 * beta);
+  c.C0(1, 1) = -pitch_damping;
   c.gamma[4] = b5 * beta2;
-  c.E[4] = moment_row(0.0, kPi / (4.0 * beta));
+  c.E[4](1, 1) = pitch_damping;
   // Non-circulatory moment: -(1/M)[A3 e^{-t/(b3 K_aM T_I)} + A4 e^{-t/(b4 K_aM T_I)}] per unit
   // alpha, -(7/(12 M)) e^{-t/(K_qM T_I)} per unit q.
   c.gamma[5] = nc_rate(b3 * K_alphaM);
-  c.E[5] = moment_row(-A3 / M, 0.0);
+  c.E[5](1, 0) = -A3 / M;
   c.gamma[6] = nc_rate(b4 * K_alphaM);
-  c.E[6] = moment_row(-A4 / M, 0.0);
+  c.E[6](1, 0) = -A4 / M;
   c.gamma[7] = nc_rate(K_qM);
-  c.E[7] = moment_row(0.0, -2.0 * 7.0 / (12.0 * M));
+  c.E[7](1, 1) = -2.0 * 7.0 / (12.0 * M);
   if (quasi_steady_noncirculatory) {
     // C s/(s + gamma) -> (C / gamma) s for s << gamma: the fast moment lags become C1 (apparent-mass)
     // terms. Their rates are 4-10 times those of the non-circulatory lift lags (b3, b4 = 0.25, 0.1;
     // b5 = 5): up to 250 per radian of azimuth on the default rotor, which would make the rotor's ODE
     // stiff for an Adams integrator. The moment's frequency response changes by < 1 % of the lift
     // scale at rotor frequencies (tests/unit/aero_quasi_steady.cpp); the lift lags stay states.
+    // C1 += E_m / gamma_m over m = 4..7, in that order, for the entries that are not zero.
+    c.C1(1, 1) += c.E[4](1, 1) / c.gamma[4];
+    c.C1(1, 0) += c.E[5](1, 0) / c.gamma[5];
+    c.C1(1, 0) += c.E[6](1, 0) / c.gamma[6];
+    c.C1(1, 1) += c.E[7](1, 1) / c.gamma[7];
     for (int m = 4; m < 8; ++m) {
-      c.C1 += c.E[m] / c.gamma[m];
       c.E[m].setZero();
       c.gamma[m] = 0.0;
     }
     c.n_lags = 4;
   }
+}
+
+RfaCoeffs leishman_nguyen_coeffs(double mach, bool quasi_steady_noncirculatory) {
+  RfaCoeffs c;
+  leishman_nguyen_coeffs(mach, quasi_steady_noncirculatory, c);
   return c;
 }
 

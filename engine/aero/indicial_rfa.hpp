@@ -18,6 +18,9 @@ inline constexpr double kMachCeiling = 0.95;
 // T_I = c/a, and the circulatory pitch-rate moment -(pi/8beta) q (1 - e^{-b5 beta^2 s}); moments
 // about the quarter chord (the aerodynamic centre). 8 lags, C1 = 0.
 RfaCoeffs leishman_nguyen_coeffs(double mach, bool quasi_steady_noncirculatory = false);
+// The same coefficients written into c (every entry; no temporary): the rotor's form, per station per
+// right-hand side.
+void leishman_nguyen_coeffs(double mach, bool quasi_steady_noncirculatory, RfaCoeffs& c);
 
 // Incompressible check: R.T. Jones' approximation of Wagner's function,
 // phi = 1 - 0.165 e^{-0.0455 s} - 0.335 e^{-0.3 s}, lift slope 2 pi, plus Theodorsen's exact

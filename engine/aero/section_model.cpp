@@ -117,7 +117,7 @@ int rfa_coefficients(const SectionParams& p, double mach, double alpha, RfaCoeff
     case RfaSource::leishman_nguyen:
       break;
   }
-  out = leishman_nguyen_coeffs(mach, p.quasi_steady_noncirculatory);
+  leishman_nguyen_coeffs(mach, p.quasi_steady_noncirculatory, out);
   return 0;
 }
 

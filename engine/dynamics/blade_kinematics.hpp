@@ -55,7 +55,7 @@ inline void elastic_axis_state(const RotorModel& m, const ModeTable& t, int i, c
     s.phid += t.P[j * n + i] * qpd[j];
   }
   // "3" frame is preconed by beta_p about y2 (seed B.3, here with exact trigonometry).
-  const double c = std::cos(m.precone), sn = std::sin(m.precone);
+  const double c = m.cos_precone, sn = m.sin_precone;
   const T xu = t.x[i] + s.u;
   s.R[0] = m.e + c * xu - sn * s.w;
   s.R[1] = s.v;
@@ -73,19 +73,19 @@ struct SectionVelocity {
 // Air velocity seen by the section: free stream and inflow (4.40) minus the blade velocity (4.41),
 // rotated to the "5" frame through "3" (B.3, B.6). (mu_x, mu_y) is the in-plane free stream in the
 // hub frame "1" (x aft, y starboard), lambda the total inflow, positive down through the disk.
+// cos_psi and sin_psi are of the blade azimuth (the same for every station: computed once).
 template <class T>
-inline void section_velocity(const RotorModel& m, const ElasticAxisState<T>& s, T psi, T mu_x, T mu_y,
-                             T lambda, SectionVelocity<T>& out) {
-  using std::cos, std::sin;
+inline void section_velocity(const RotorModel& m, const ElasticAxisState<T>& s, T cos_psi, T sin_psi, T mu_x,
+                             T mu_y, T lambda, SectionVelocity<T>& out) {
   // Inertial velocity of the elastic-axis point, "2" components: rdot + Omega e_z2 x R (B.26).
   const T vx = s.rdot[0] - s.R[1];
   const T vy = s.rdot[1] + s.R[0];
   const T vz = s.rdot[2];
   // Air velocity relative to the section, "2" components.
-  const T ax = mu_x * cos(psi) + mu_y * sin(psi) - vx;
-  const T ay = -mu_x * sin(psi) + mu_y * cos(psi) - vy;
+  const T ax = mu_x * cos_psi + mu_y * sin_psi - vx;
+  const T ay = -mu_x * sin_psi + mu_y * cos_psi - vy;
   const T az = -lambda - vz;
-  const double c = std::cos(m.precone), sn = std::sin(m.precone);
+  const double c = m.cos_precone, sn = m.sin_precone;
   const T a3x = c * ax + sn * az;
   const T a3y = ay;
   const T a3z = -sn * ax + c * az;

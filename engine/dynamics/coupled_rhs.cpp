@@ -17,8 +17,8 @@ struct Pitch {
   double value, rate, accel;  // d/dpsi and d2/dpsi2 of the cyclic part
 };
 
-Pitch pitch(const RotorModel& m, const Controls& c, double x, double psi) {
-  const double cs = std::cos(psi), sn = std::sin(psi);
+// cs, sn: cos and sin of the azimuth.
+Pitch pitch(const RotorModel& m, const Controls& c, double x, double cs, double sn) {
   const double r = m.e + x;
   return {c.theta0 + m.twist / m.length * (r - 0.75) + c.theta1c * cs + c.theta1s * sn,
           -c.theta1c * sn + c.theta1s * cs, -c.theta1c * cs - c.theta1s * sn};
@@ -67,7 +67,7 @@ void CoupledRhs::evaluate(double psi, const double* y, double* ydot, RootLoads* 
   const double* q = y;
   const double* qd = y + nq;
   const double* xa = y + 2 * nq;
-  const double c = std::cos(m_.precone), s = std::sin(m_.precone);
+  const double c = m_.cos_precone, s = m_.sin_precone;
   const double cps = std::cos(psi), sps = std::sin(psi);
   const double g = m_.gravity;
   const double sa = std::sin(controls_.alpha_R), ca = std::cos(controls_.alpha_R);
@@ -104,7 +104,7 @@ void CoupledRhs::evaluate(double psi, const double* y, double* ydot, RootLoads* 
   for (int i = 0; i < ns; ++i) {
     ElasticAxisState<double> e;
     elastic_axis_state(m_, st, i, q, qd, e);
-    const Pitch th = pitch(m_, controls_, st.x[i], psi);
+    const Pitch th = pitch(m_, controls_, st.x[i], cps, sps);
     const double theta1 = th.value + e.phi;
     double p2[3], qx;
     structural_point(i, e, p2, qx, theta1, th);
@@ -156,6 +156,8 @@ void CoupledRhs::evaluate(double psi, const double* y, double* ydot, RootLoads* 
     qD[j] = Dual(q[j], qd[j]);
     qdD[j] = Dual(qd[j], 0.0);
   }
+  // cos and sin of Dual(psi, 1): their derivatives are -sin and cos.
+  const Dual cos_psi(cps, -sps), sin_psi(sps, cps);
   // The induced velocity at every station at once, with its exact azimuth rate (inflow_model.hpp).
   inflow_.induced(psi, r_, induced_);
   const bool inplane = inflow_.has_inplane();
@@ -165,11 +167,11 @@ void CoupledRhs::evaluate(double psi, const double* y, double* ydot, RootLoads* 
     const Dual lam(lam_free + lam_i_[i], lam_i_rate_[i]);
     SectionVelocity<Dual> sv;
     if (inplane)
-      section_velocity(m_, e, Dual(psi, 1.0), Dual(mu + ux_i_[i], ux_i_rate_[i]),
+      section_velocity(m_, e, cos_psi, sin_psi, Dual(mu + ux_i_[i], ux_i_rate_[i]),
                        Dual(mu_y + uy_i_[i], uy_i_rate_[i]), lam, sv);
     else
-      section_velocity(m_, e, Dual(psi, 1.0), Dual(mu, 0.0), Dual(mu_y, 0.0), lam, sv);
-    const Pitch th = pitch(m_, controls_, at.x[i], psi);
+      section_velocity(m_, e, cos_psi, sin_psi, Dual(mu, 0.0), Dual(mu_y, 0.0), lam, sv);
+    const Pitch th = pitch(m_, controls_, at.x[i], cps, sps);
     const Dual alpha = Dual(th.value, th.rate) + e.phi;
     // U = U_T (seed 4.6), made positive and smooth through the reverse-flow boundary U_T = 0: a kink
     // there (|U_T| or a hard floor) costs the integrator step rejections at every crossing.
@@ -328,7 +330,7 @@ void CoupledRhs::evaluate(double psi, const double* y, double* ydot, RootLoads* 
     for (int i = 0; i < ns; ++i) {
       ElasticAxisState<double> e;
       elastic_axis_state(m_, st, i, q, qd, e);
-      const Pitch th = pitch(m_, controls_, st.x[i], psi);
+      const Pitch th = pitch(m_, controls_, st.x[i], cps, sps);
       double p2[3], qx;
       structural_point(i, e, p2, qx, th.value + e.phi, th);
       double wdd = 0.0, vdd = 0.0, phidd = 0.0;

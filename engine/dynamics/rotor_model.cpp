@@ -67,6 +67,8 @@ RotorModel make_rotor_model(const CaseConfig& cfg, actuators::TableCache* tables
   m.e = r.root_offset;
   m.length = 1.0 - r.root_offset;
   m.precone = r.precone_deg * kDeg;
+  m.cos_precone = std::cos(m.precone);
+  m.sin_precone = std::sin(m.precone);
   m.twist = r.twist_deg * kDeg;
   const double chord = r.chord / r.radius;
   m.semichord = 0.5 * chord;

@@ -50,6 +50,8 @@ struct RotorModel {
   std::vector<double> damping;  // modal viscous damping 2 zeta omega M
   aero::SectionParams section;
   int aero_states_per_station = 0;
+  // cos and sin of precone (make_rotor_model): every station of every right-hand side needs them.
+  double cos_precone = 1.0, sin_precone = 0.0;
   // The actuator: at most one of the two is active (one actuator.kind per case).
   actuators::AfcModel afc;              // inactive unless actuator.kind = afc with a nonzero signal
   actuators::MicroflapModel microflap;  // inactive unless actuator.kind = microflap and it deploys
