@@ -15,6 +15,7 @@ TMP=$(mktemp -d)
 trap 'kill -9 $(jobs -p) 2>/dev/null; rm -rf "$TMP"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 PY=/usr/bin/python3
+. "$(dirname "${BASH_SOURCE[0]}")/../support/cheap_case.sh"
 export HDF5_USE_FILE_LOCKING=FALSE
 cd "$TMP"
 cat >spec.toml <<'TOML'
@@ -80,19 +81,12 @@ grep -q "ok 4" done.txt || fail "the run did not complete: $(cat done.txt)"
 
 # SIGKILL: the kernel drops the lock with the process; the lock file left behind does not block.
 # This needs only a run that has committed a case and has one left: two cases at the resolution of
-# tests/cli/sweep.sh, cheaper than the watched four (~1.4 s in Release, ~6 s under TSan).
-cat >kill.toml <<'TOML'
+# tests/support/cheap_case.sh, cheaper than the watched four (~1.4 s in Release, ~6 s under TSan).
+cat >kill.toml <<TOML
 [sweep]
 name = "killed"
 [base]
-solver.periodic_tol = 1e-3
-solver.trim_tol = 1e-3
-aero.stations = 5
-solver.steps_per_rev = 36
-blade.flap_modes = 2
-blade.lag_modes = 1
-blade.torsion_modes = 1
-aero.dynamic_stall = false
+$(cheap_base)
 [axes]
 "flight.mu" = [0.2, 0.3]
 TOML

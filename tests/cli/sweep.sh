@@ -13,15 +13,10 @@ trap 'rm -rf "$TMP"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 PY=/usr/bin/python3
 
-# Cheap case settings keep this test short (loose tolerances, 5 aerodynamic stations, 36 azimuth steps,
-# 2 flap, 1 lag and 1 torsion mode, attached flow; ~0.7 s a case against ~1.3 s with 8 stations and the
-# defaults, and 2.8 s against 4.9 s under ThreadSanitizer): what is tested is the runner, and the engine
-# is the same. CHEAP is the [base] table of every spec here and the --set options of every `case`.
-CHEAP=(solver.periodic_tol=1e-3 solver.trim_tol=1e-3 aero.stations=5 solver.steps_per_rev=36
-       blade.flap_modes=2 blade.lag_modes=1 blade.torsion_modes=1 aero.dynamic_stall=false)
-cheap_base() { local kv; for kv in "${CHEAP[@]}"; do echo "${kv%%=*} = ${kv#*=}"; done; }
-cheap_sets=()
-for kv in "${CHEAP[@]}"; do cheap_sets+=(--set "$kv"); done
+# Cheap case settings (tests/support/cheap_case.sh) keep this test short: what is tested is the runner,
+# and the engine is the same. CHEAP is the [base] table of every spec here and the --set options of
+# every `case`.
+. "$(dirname "${BASH_SOURCE[0]}")/../support/cheap_case.sh"
 cat >"$TMP/spec.toml" <<TOML
 [sweep]
 name = "test-grid"
