@@ -35,6 +35,8 @@ CoupledRhs::CoupledRhs(const RotorModel& model, const inflow::InflowModel& inflo
                   &cd_, &dcl0_, &dcl1_,  &dcm0_, &dcm1_, &p5y_, &p5z_, &mx_,  &dy_,  &dz_,  &v1_, &w1_})
     v->assign(na, 0.0);
   a_.assign(static_cast<std::size_t>(na) * m_.nq, 0.0);
+  point_loads_.assign(7 * static_cast<std::size_t>(m_.structure.n), 0.0);
+  station_position_.assign(3 * static_cast<std::size_t>(na), 0.0);
   coeffs_.resize(na);
   actuator_ = actuators::ActuatorEvaluator(m_.afc, m_.microflap);
   cq_.assign(static_cast<std::size_t>(na) * m_.nq, 0.0);
@@ -108,6 +110,9 @@ void CoupledRhs::evaluate(double psi, const double* y, double* ydot, RootLoads* 
     const double theta1 = th.value + e.phi;
     double p2[3], qx;
     structural_point(i, e, p2, qx, theta1, th);
+    double* kept = &point_loads_[7 * static_cast<std::size_t>(i)];
+    kept[0] = p2[0], kept[1] = p2[1], kept[2] = p2[2], kept[3] = qx;
+    kept[4] = e.R[0], kept[5] = e.R[1], kept[6] = e.R[2];
     const double p3x = c * p2[0] + s * p2[2], p3y = p2[1], p3z = -s * p2[0] + c * p2[2];
     double w2 = 0.0, v2 = 0.0, phi1 = 0.0;
     for (int j = 0; j < nw; ++j) w2 += st.W2[j * ns + i] * q[j];
@@ -193,6 +198,7 @@ void CoupledRhs::evaluate(double psi, const double* y, double* ydot, RootLoads* 
     snap_.up[i] = sv.UP.v;
     v1_[i] = e.v1.v;
     w1_[i] = e.w1.v;
+    for (int k = 0; k < 3; ++k) station_position_[3 * static_cast<std::size_t>(i) + k] = e.R[k].v;
     // d(u', v', w')/d(qd_k) in the "3" frame and the resulting d(U_T, U_P)/d(qd_k).
     double* ak = &a_[static_cast<std::size_t>(i) * nq];
     double* cq = &cq_[static_cast<std::size_t>(i) * nq];
@@ -327,12 +333,12 @@ void CoupledRhs::evaluate(double psi, const double* y, double* ydot, RootLoads* 
     // over the span; moments about the hub centre in the "2" frame.
     RootLoads& L = *loads;
     L.fill(0.0);
+    // The loads without the modal accelerations and the positions are the first pass's (the values of
+    // a Dual are the same arithmetic as the double computation).
     for (int i = 0; i < ns; ++i) {
-      ElasticAxisState<double> e;
-      elastic_axis_state(m_, st, i, q, qd, e);
-      const Pitch th = pitch(m_, controls_, st.x[i], cps, sps);
-      double p2[3], qx;
-      structural_point(i, e, p2, qx, th.value + e.phi, th);
+      const double* kept = &point_loads_[7 * static_cast<std::size_t>(i)];
+      double p2[3] = {kept[0], kept[1], kept[2]}, qx = kept[3];
+      const double R[3] = {kept[4], kept[5], kept[6]};
       double wdd = 0.0, vdd = 0.0, phidd = 0.0;
       for (int j = 0; j < nw; ++j) wdd += st.W[j * ns + i] * qdd_[j];
       for (int j = 0; j < nv; ++j) vdd += st.V[j * ns + i] * qdd_[nw + j];
@@ -343,26 +349,26 @@ void CoupledRhs::evaluate(double psi, const double* y, double* ydot, RootLoads* 
       qx -= m_.km_sq * phidd;
       const double wt = st.weight[i];
       for (int k = 0; k < 3; ++k) L[k] += wt * p2[k];
-      L[3] += wt * (e.R[1] * p2[2] - e.R[2] * p2[1] + qx * c);
-      L[4] += wt * (e.R[2] * p2[0] - e.R[0] * p2[2]);
-      L[5] += wt * (e.R[0] * p2[1] - e.R[1] * p2[0] + qx * s);
+      L[3] += wt * (R[1] * p2[2] - R[2] * p2[1] + qx * c);
+      L[4] += wt * (R[2] * p2[0] - R[0] * p2[2]);
+      L[5] += wt * (R[0] * p2[1] - R[1] * p2[0] + qx * s);
     }
     for (int i = 0; i < na; ++i) {
-      ElasticAxisState<double> e;
-      elastic_axis_state(m_, at, i, q, qd, e);
+      const double* R = &station_position_[3 * static_cast<std::size_t>(i)];
+      const double v1 = v1_[i], w1 = w1_[i];
       const double py5 = p5y_[i], pz5 = p5z_[i];
-      const double p3x = -e.v1 * py5 - e.w1 * pz5, p3y = py5, p3z = -e.v1 * e.w1 * py5 + pz5;
+      const double p3x = -v1 * py5 - w1 * pz5, p3y = py5, p3z = -v1 * w1 * py5 + pz5;
       const double p2x = c * p3x - s * p3z, p2y = p3y, p2z = s * p3x + c * p3z;
       // Pitching moment about x5 = x3 + v' y3 + w' z3.
-      const double m3x = mx_[i], m3y = mx_[i] * e.v1, m3z = mx_[i] * e.w1;
+      const double m3x = mx_[i], m3y = mx_[i] * v1, m3z = mx_[i] * w1;
       const double m2x = c * m3x - s * m3z, m2y = m3y, m2z = s * m3x + c * m3z;
       const double wt = at.weight[i];
       L[0] += wt * p2x;
       L[1] += wt * p2y;
       L[2] += wt * p2z;
-      L[3] += wt * (e.R[1] * p2z - e.R[2] * p2y + m2x);
-      L[4] += wt * (e.R[2] * p2x - e.R[0] * p2z + m2y);
-      L[5] += wt * (e.R[0] * p2y - e.R[1] * p2x + m2z);
+      L[3] += wt * (R[1] * p2z - R[2] * p2y + m2x);
+      L[4] += wt * (R[2] * p2x - R[0] * p2z + m2y);
+      L[5] += wt * (R[0] * p2y - R[1] * p2x + m2z);
     }
   }
 }

@@ -65,6 +65,9 @@ class CoupledRhs {
   std::vector<double> a_, cq_;                     // dW0dot/dqdd and (C q) per station, [station * nq + k]
   std::vector<double> dy_, dz_, v1_, w1_;          // air velocity direction and slopes per station
   std::vector<double> p5y_, p5z_, mx_;             // aerodynamic force and moment per length, "5" frame
+  // What the force summation reuses from the loads' pass: per structural point p2 (3), qx and R (3),
+  // [point * 7 + ...]; per station R (3), [station * 3 + ...].
+  std::vector<double> point_loads_, station_position_;
   std::vector<aero::RfaCoeffs> coeffs_;  // RFA coefficients per station, computed once per evaluation
   std::vector<double> r_;                // the stations' radial positions / R
   // The induced velocity at the stations (normal, in-plane x1, y1) and their azimuth rates.
