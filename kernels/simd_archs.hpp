@@ -2,7 +2,8 @@
 // The instruction sets the vector kernels are compiled for, best first. Each has its own translation
 // units (kernels/arch/*_<arch>.cpp, compiled with that set's flags: kernels/CMakeLists.txt), and
 // xsimd::dispatch picks the best one the running CPU has, once per process: one binary runs AVX-512
-// where there is AVX-512 and AVX2 + FMA elsewhere (the portable floor the rest of the build assumes).
+// where there is AVX-512 and AVX2 + FMA elsewhere (the portable floor; the rest of the build is AVX2
+// without FMA instructions, CMakeLists.txt says why).
 #include <xsimd/xsimd.hpp>
 
 namespace rs::kernels {
