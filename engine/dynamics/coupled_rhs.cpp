@@ -110,9 +110,11 @@ void CoupledRhs::evaluate(double psi, const double* y, double* ydot, RootLoads* 
     const double theta1 = th.value + e.phi;
     double p2[3], qx;
     structural_point(i, e, p2, qx, theta1, th);
-    double* kept = &point_loads_[7 * static_cast<std::size_t>(i)];
-    kept[0] = p2[0], kept[1] = p2[1], kept[2] = p2[2], kept[3] = qx;
-    kept[4] = e.R[0], kept[5] = e.R[1], kept[6] = e.R[2];
+    if (loads) {  // for the force summation
+      double* kept = &point_loads_[7 * static_cast<std::size_t>(i)];
+      kept[0] = p2[0], kept[1] = p2[1], kept[2] = p2[2], kept[3] = qx;
+      kept[4] = e.R[0], kept[5] = e.R[1], kept[6] = e.R[2];
+    }
     const double p3x = c * p2[0] + s * p2[2], p3y = p2[1], p3z = -s * p2[0] + c * p2[2];
     double w2 = 0.0, v2 = 0.0, phi1 = 0.0;
     for (int j = 0; j < nw; ++j) w2 += st.W2[j * ns + i] * q[j];
@@ -198,7 +200,8 @@ void CoupledRhs::evaluate(double psi, const double* y, double* ydot, RootLoads* 
     snap_.up[i] = sv.UP.v;
     v1_[i] = e.v1.v;
     w1_[i] = e.w1.v;
-    for (int k = 0; k < 3; ++k) station_position_[3 * static_cast<std::size_t>(i) + k] = e.R[k].v;
+    if (loads)
+      for (int k = 0; k < 3; ++k) station_position_[3 * static_cast<std::size_t>(i) + k] = e.R[k].v;
     // d(u', v', w')/d(qd_k) in the "3" frame and the resulting d(U_T, U_P)/d(qd_k).
     double* ak = &a_[static_cast<std::size_t>(i) * nq];
     double* cq = &cq_[static_cast<std::size_t>(i) * nq];
