@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `rotorsweep case` with inflow.model = "free_wake" at mu = 0.30: the coupled wake and trim converge
 # (exit 0), the wake's diagnostics and files are written, the disk-mean inflow is near Glauert's and
-# its fore-aft gradient is positive and of Drees' size, and scripts/plot_wake.py draws the files.
+# its fore-aft gradient is positive and of Drees' size, docs/case-output.md describes every wake field and
+# file column written, and scripts/plot_wake.py draws the files.
 # References: Glauert's momentum relation lambda_i = C_T / (2 sqrt(mu^2 + lambda^2)); Drees'
 # kappa_x = 4/3 (1 - cos chi - 1.8 mu^2) / sin chi, tan chi = mu / lambda (Leishman, ch. 3).
 # Usage: bash free_wake.sh /path/to/rotorsweep /path/to/repo
@@ -22,9 +23,16 @@ grep -q "inflow.model" "$TMP/err" || fail "the --wake refusal does not name infl
   --inflow-map "$TMP/inflow.csv" >"$TMP/case.json" 2>"$TMP/err" \
   || fail "free-wake case at mu = 0.3 exited $?: $(tail -3 "$TMP/err") $(head -c 400 "$TMP/case.json")"
 
-$PY - "$TMP/case.json" "$TMP/wake.csv" "$TMP/inflow.csv" <<'PY' || fail "free-wake results"
+$PY - "$TMP/case.json" "$TMP/wake.csv" "$TMP/inflow.csv" "$SRC/docs/case-output.md" <<'PY' || fail "free-wake results"
 import csv, json, math, sys
 d = json.load(open(sys.argv[1]))
+doc = open(sys.argv[4]).read()
+# Every wake field and file column the case writes is described in docs/case-output.md.
+for k in d["inflow"]["wake"]:
+    assert "`" + k + "`" in doc or "`inflow.wake." + k + "`" in doc, "docs/case-output.md lacks inflow.wake." + k
+for f in sys.argv[2:4]:
+    for col in next(l for l in open(f) if not l.startswith("#")).strip().split(","):
+        assert "| `" + col + "`" in doc or ", `" + col + "`" in doc, "docs/case-output.md lacks the column " + col
 assert d["converged"], d["reason"]
 inf = d["inflow"]
 assert inf["model"] == "free_wake", inf
