@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # `rotorsweep case` with inflow.model = "free_wake" at mu = 0.30: the coupled wake and trim converge
 # (exit 0), the wake's diagnostics and files are written, the disk-mean inflow is near Glauert's and
-# its fore-aft gradient is positive and of Drees' size, docs/case-output.md describes every wake field and
-# file column written, and scripts/plot_wake.py draws the files.
+# its fore-aft gradient is positive and of Drees' size, the hub loads are converged in the wake's
+# azimuth step, docs/case-output.md describes every wake field and file column written, and
+# scripts/plot_wake.py draws the files.
 # References: Glauert's momentum relation lambda_i = C_T / (2 sqrt(mu^2 + lambda^2)); Drees'
 # kappa_x = 4/3 (1 - cos chi - 1.8 mu^2) / sin chi, tan chi = mu / lambda (Leishman, ch. 3).
 # Usage: bash free_wake.sh /path/to/rotorsweep /path/to/repo
@@ -19,9 +20,37 @@ PY=python3
 [ $? -eq 2 ] || fail "--wake without the free wake must be exit 2"
 grep -q "inflow.model" "$TMP/err" || fail "the --wake refusal does not name inflow.model: $(cat "$TMP/err")"
 
+# The same case at half the wake's azimuth step, beside it, for the convergence check below.
+"$BIN" case --set flight.mu=0.3 --set inflow.model=free_wake --set wake.azimuth_step_deg=5 --json \
+  >"$TMP/case5.json" 2>"$TMP/err5" &
+half_step=$!
 "$BIN" case --set flight.mu=0.3 --set inflow.model=free_wake --json --wake "$TMP/wake.csv" \
   --inflow-map "$TMP/inflow.csv" >"$TMP/case.json" 2>"$TMP/err" \
   || fail "free-wake case at mu = 0.3 exited $?: $(tail -3 "$TMP/err") $(head -c 400 "$TMP/case.json")"
+wait $half_step || fail "free-wake case at mu = 0.3, 5 deg steps, exited $?: $(tail -3 "$TMP/err5")"
+
+# Convergence in the wake's azimuth step (issue 10, section 4): the default 10 deg against 5 deg.
+# Reference: the finer discretisation of the same equations (seed 4.31-4.34). Measured (README,
+# "Resolution"): the 12 N_b/rev hub-load harmonics z change by 5.3 % of |z|, single components by
+# 1-12 % of their amplitude (Mx the most), J by 9.5 %; 5 -> 2.5 deg (too slow for a test) changes z
+# by 2.9 %. The bounds leave room for round-off moving the trim, not for a wake that stops converging
+# in its step (the scrambled-station wake of an earlier version moved the vertical shear by 2x).
+$PY - "$TMP/case.json" "$TMP/case5.json" <<'PY' || fail "the 4/rev hub loads are not converged in the wake step"
+import json, math, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+for d in (a, b):
+    assert d["converged"] and d["inflow"]["model"] == "free_wake", d["reason"]
+za, zb = a["hub"]["harmonics_nd"], b["hub"]["harmonics_nd"]
+norm = math.sqrt(sum(x * x for x in zb))
+dz = math.sqrt(sum((x - y) ** 2 for x, y in zip(za, zb)))
+assert dz < 0.10 * norm, ("|dz|/|z|", dz / norm)  # measured 0.053
+for i, n in enumerate(("Fx", "Fy", "Fz", "Mx", "My", "Mz")):
+    amp = math.hypot(zb[2 * i], zb[2 * i + 1])
+    d = math.hypot(za[2 * i] - zb[2 * i], za[2 * i + 1] - zb[2 * i + 1])
+    assert d < 0.20 * amp, (n, d / amp)  # measured 0.01-0.12
+Ja, Jb = a["hub"]["vibration_objective_nd"], b["hub"]["vibration_objective_nd"]
+assert abs(Ja / Jb - 1) < 0.20, ("J", Ja, Jb)  # measured 9.5 %
+PY
 
 $PY - "$TMP/case.json" "$TMP/wake.csv" "$TMP/inflow.csv" "$SRC/docs/case-output.md" <<'PY' || fail "free-wake results"
 import csv, json, math, sys
