@@ -259,7 +259,10 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
         wake_failure = "the free wake did not converge: its last relaxation moved the tip vortices by " +
                        std::to_string(g.change) +
                        " R (RMS) > wake.tolerance = " + std::to_string(cfg.wake.tolerance) + " after " +
-                       std::to_string(g.iterations) + " relaxations (wake.max_iterations)";
+                       std::to_string(g.iterations) +
+                       " relaxations (wake.max_iterations); a geometry that cycles at this "
+                       "wake.azimuth_step_deg may converge at a finer one (README, \"Resolution\": "
+                       "mu = 0.15 cycles at 10 deg and converges at 5 deg)";
         break;
       }
     }
