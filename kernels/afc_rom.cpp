@@ -10,7 +10,7 @@ void afc_rom_scalar(const AfcRomBlock& b) {
 }
 
 void afc_rom_simd(const AfcRomBlock& b) {
-  static auto kernel = xsimd::dispatch<KernelArchs>(detail::AfcRomKernel{});
+  static auto kernel = dispatch(detail::AfcRomKernel{});
   kernel(b);
 }
 

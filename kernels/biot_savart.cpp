@@ -22,13 +22,13 @@ void influence_coefficients_scalar(VortexCore core, const SegmentSet& s, const P
 }
 
 void induced_velocity_simd(VortexCore core, const SegmentSet& s, const PointSet& p, const VelocitySet& out) {
-  static auto kernel = xsimd::dispatch<KernelArchs>(detail::BiotSavartVelocity{});
+  static auto kernel = dispatch(detail::BiotSavartVelocity{});
   kernel(core, s, p, out);
 }
 
 void influence_coefficients_simd(VortexCore core, const SegmentSet& s, const PointSet& p, double* cx,
                                  double* cy, double* cz) {
-  static auto kernel = xsimd::dispatch<KernelArchs>(detail::BiotSavartCoefficients{});
+  static auto kernel = dispatch(detail::BiotSavartCoefficients{});
   kernel(core, s, p, cx, cy, cz);
 }
 

@@ -10,7 +10,7 @@ void section_rhs_scalar(const SectionRhsBlock& blk) {
 }
 
 void section_rhs_simd(const SectionRhsBlock& blk) {
-  static auto kernel = xsimd::dispatch<KernelArchs>(detail::SectionRhsKernel{});
+  static auto kernel = dispatch(detail::SectionRhsKernel{});
   kernel(blk);
 }
 

@@ -17,6 +17,7 @@
 #include "engine/case/table_check.hpp"
 #include "engine/config/config_loader.hpp"
 #include "engine/control/control_layout.hpp"
+#include "kernels/simd_archs.hpp"
 #include "rotorsweep/version.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/cli/json_writer.hpp"
@@ -278,7 +279,7 @@ void print_json(const CaseConfig& cfg, const CaseResult& r, const ClosedLoopResu
   j.begin_object("modes").array("flap", r.frequencies_flap).array("lag", r.frequencies_lag);
   j.array("torsion", r.frequencies_torsion).end_object();
   j.value("wall_time_s", r.wall_time_s);
-  j.value("version", kVersion).value("git_revision", kGitRevision);
+  j.value("version", kVersion).value("git_revision", kGitRevision).value("kernels", kernels::kernel_arch());
   j.end_object();
   j.finish();
 }

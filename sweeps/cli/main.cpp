@@ -1,7 +1,9 @@
 // rotorsweep: batch engine for helicopter-rotor vibration studies. See README.md.
 #include <iostream>
+#include <stdexcept>
 
 #include "engine/config/config_error.hpp"
+#include "kernels/simd_archs.hpp"
 #include "rotorsweep/version.hpp"
 #include "sweeps/cli/commands.hpp"
 
@@ -16,6 +18,12 @@ int main(int argc, char** argv) {
   rs::cli::register_keys_command(app);
   rs::cli::register_rom_command(app);
   rs::cli::register_run_commands(app, argc, argv);
+  try {
+    rs::kernels::kernels_use_avx512();  // a bad ROTORSWEEP_SIMD is refused before any work
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "rotorsweep: " << e.what() << '\n';
+    return 2;
+  }
   try {
     app.parse(argc, argv);
     if (app.get_subcommands().empty()) {

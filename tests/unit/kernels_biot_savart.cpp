@@ -178,7 +178,12 @@ TEST(BiotSavart, VectorMatchesScalarAndCoefficientsMatchVelocity) {
         double su = 0, sv = 0, sw = 0;
         for (std::size_t j = 0; j < ns; ++j) {
           const std::size_t o = i * ns + j;
-          EXPECT_NEAR(cx[o], dx[o], 1e-13 * (std::abs(cx[o]) + 1e-300));
+          // Round-off relative to the coefficient vector: one component can be a small difference
+          // of larger terms (AVX-512 groups them otherwise than AVX2 and than the scalar loop).
+          const double size = std::abs(cx[o]) + std::abs(cy[o]) + std::abs(cz[o]) + 1e-300;
+          EXPECT_NEAR(cx[o], dx[o], 1e-13 * size);
+          EXPECT_NEAR(cy[o], dy[o], 1e-13 * size);
+          EXPECT_NEAR(cz[o], dz[o], 1e-13 * size);
           su += s.g[j] * cx[o], sv += s.g[j] * cy[o], sw += s.g[j] * cz[o];
         }
         EXPECT_NEAR(su, a.u[i], 1e-12 * scale);

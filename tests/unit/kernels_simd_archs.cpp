@@ -2,6 +2,7 @@
 // own CPU probe (__builtin_cpu_supports), independent of xsimd's CPUID reading.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <string>
 
 #include "kernels/simd_archs.hpp"
@@ -11,6 +12,9 @@ TEST(SimdArchs, DispatchPicksTheBestSetThisCpuHas) {
   const bool avx512 = __builtin_cpu_supports("avx512f");
   ASSERT_TRUE(__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
       << "the build's floor is AVX2 + FMA";
-  EXPECT_EQ(std::string(rs::kernels::kernel_arch()), avx512 ? "avx512f" : "fma3+avx2");
-  EXPECT_EQ(rs::kernels::kernel_lanes(), avx512 ? 8 : 4);
+  // ROTORSWEEP_SIMD = "avx2" pins AVX2 + FMA (tests/cli/simd_choice.sh runs the command with it).
+  const char* env = std::getenv("ROTORSWEEP_SIMD");
+  const bool wide = avx512 && !(env && std::string(env) == "avx2");
+  EXPECT_EQ(std::string(rs::kernels::kernel_arch()), wide ? "avx512f" : "fma3+avx2");
+  EXPECT_EQ(rs::kernels::kernel_lanes(), wide ? 8 : 4);
 }
