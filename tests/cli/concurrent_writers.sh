@@ -25,7 +25,7 @@ name = "watched"
 solver.periodic_tol = 1e-3
 solver.trim_tol = 1e-3
 [axes]
-"flight.mu" = [0.2, 0.3]
+"flight.mu" = [0.2, 0.25, 0.3, 0.35]
 "flight.CW" = [0.0045, 0.005]
 TOML
 committed() {  # cases the journal of cube $1 commits (its first line is the header)
@@ -67,7 +67,7 @@ mv moved.lock w.h5.lock
 
 "$BIN" inspect w.h5 >busy.txt 2>&1 || fail "inspect of a cube being written exited $?: $(cat busy.txt)"
 grep -q "is being written by pid $pid" busy.txt || fail "inspect does not name the writer: $(cat busy.txt)"
-grep -q "progress (from its journal): [1-4] of 4 cases committed" busy.txt || fail "inspect progress: $(cat busy.txt)"
+grep -q "progress (from its journal): [1-8] of 8 cases committed" busy.txt || fail "inspect progress: $(cat busy.txt)"
 wait_for 60 test -f w.h5.snapshot || fail "no snapshot while the run goes on"
 $PY - <<'PY' || fail "the snapshot cannot be read"
 import xarray as xr
@@ -77,18 +77,19 @@ PY
 wait $pid || fail "the first run exited $? after a second writer was refused: $(cat w.err)"
 for f in w.h5.lock w.h5.snapshot w.h5.reserve; do [ -e $f ] && fail "$f left behind"; done
 "$BIN" inspect w.h5 >done.txt || fail "inspect after the run"
-grep -q "ok 4" done.txt || fail "the run did not complete: $(cat done.txt)"
+grep -q "ok 8" done.txt || fail "the run did not complete: $(cat done.txt)"
 
 # SIGKILL: the kernel drops the lock with the process; the lock file left behind does not block.
-# This needs only a run that has committed a case and has one left: two cases at the resolution of
-# tests/support/cheap_case.sh, cheaper than the watched four (~1.4 s in Release, ~6 s under TSan).
+# This needs only a run that has committed a case and has one left: four cases at the resolution of
+# tests/support/cheap_case.sh, each trimmed from its own guess (~0.15 s a case in Release on a fast
+# machine: with two, the second was done before the kill), ~3 s under TSan.
 cat >kill.toml <<TOML
 [sweep]
 name = "killed"
 [base]
 $(cheap_base)
 [axes]
-"flight.mu" = [0.2, 0.3]
+"flight.mu" = [0.2, 0.25, 0.3, 0.35]
 TOML
 "$BIN" run kill.toml -o k.h5 --threads 1 >/dev/null 2>&1 &
 pid=$!
@@ -98,5 +99,5 @@ wait $pid 2>/dev/null
 [ -e k.h5.lock ] || fail "expected the killed run's lock file to be left behind"
 "$BIN" run kill.toml -o k.h5 --resume >/dev/null 2>k.err || fail "resume after a SIGKILL exited $?: $(cat k.err)"
 "$BIN" inspect k.h5 >k.txt || fail "inspect after the resume"
-grep -q "ok 2" k.txt || fail "the resume did not complete the killed run: $(cat k.txt)"
+grep -q "ok 4" k.txt || fail "the resume did not complete the killed run: $(cat k.txt)"
 exit 0

@@ -112,9 +112,12 @@ PY
 # Kill -9 in the middle, resume, compare with the uninterrupted run.
 "$BIN" run spec.toml --threads 1 -o killed.h5 >/dev/null 2>&1 &
 pid=$!
-for _ in $(seq 1 200); do
-  [ -f killed.h5.journal ] && [ "$(wc -l <killed.h5.journal)" -ge 3 ] && break
-  sleep 0.05
+for _ in $(seq 1 2000); do
+  if [ -f killed.h5.journal ]; then
+    mapfile -t lines <killed.h5.journal
+    [ ${#lines[@]} -ge 3 ] && break
+  fi
+  sleep 0.005
 done
 kill -9 $pid 2>/dev/null
 wait $pid 2>/dev/null
@@ -199,15 +202,25 @@ for v in ds.data_vars:
     if v != "wall_time_s":
         assert ds[v].equals(b[v]), v
 PY
-"$BIN" run prereq.toml --threads 1 -o pkilled.h5 >/dev/null 2>&1 &
-pid=$!
-for _ in $(seq 1 400); do
-  [ -f pkilled.h5.journal ] && [ "$(wc -l <pkilled.h5.journal)" -ge 2 ] && break
-  sleep 0.02
+# The journal's first commit can come only ~80 ms before its last on a fast machine: the poll counts
+# lines with bash builtins (no process per look) every 5 ms, and a run that still finished before
+# the kill is tried again from scratch (at most five times).
+for attempt in 1 2 3 4 5; do
+  rm -f pkilled.h5 pkilled.h5.*
+  "$BIN" run prereq.toml --threads 1 -o pkilled.h5 >/dev/null 2>&1 &
+  pid=$!
+  for _ in $(seq 1 2000); do
+    if [ -f pkilled.h5.journal ]; then
+      mapfile -t lines <pkilled.h5.journal
+      [ ${#lines[@]} -ge 2 ] && break
+    fi
+    sleep 0.005
+  done
+  kill -9 $pid 2>/dev/null
+  wait $pid 2>/dev/null
+  [ "$(wc -l <pkilled.h5.journal)" -lt 5 ] && break
 done
-kill -9 $pid 2>/dev/null
-wait $pid 2>/dev/null
-[ "$(wc -l <pkilled.h5.journal)" -lt 5 ] || fail "the prerequisite run finished before it could be killed"
+[ "$(wc -l <pkilled.h5.journal)" -lt 5 ] || fail "the prerequisite run finished before it could be killed (5 tries)"
 "$BIN" run prereq.toml --threads 2 -o pkilled.h5 --resume >/dev/null 2>&1 || fail "prereq resume exited $?"
 $PY - <<'PY' || fail "resumed prerequisite cube differs from the uninterrupted one"
 import xarray as xr
