@@ -43,7 +43,7 @@ for d in (a, b):
 za, zb = a["hub"]["harmonics_nd"], b["hub"]["harmonics_nd"]
 norm = math.sqrt(sum(x * x for x in zb))
 dz = math.sqrt(sum((x - y) ** 2 for x, y in zip(za, zb)))
-assert dz < 0.10 * norm, ("|dz|/|z|", dz / norm)  # measured 0.053
+assert dz < 0.10 * norm, ("|dz|/|z|", dz / norm)  # measured 0.053 (AVX2 kernels), 0.040 (AVX-512)
 for i, n in enumerate(("Fx", "Fy", "Fz", "Mx", "My", "Mz")):
     amp = math.hypot(zb[2 * i], zb[2 * i + 1])
     d = math.hypot(za[2 * i] - zb[2 * i], za[2 * i + 1] - zb[2 * i + 1])
