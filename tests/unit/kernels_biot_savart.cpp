@@ -178,12 +178,15 @@ TEST(BiotSavart, VectorMatchesScalarAndCoefficientsMatchVelocity) {
         double su = 0, sv = 0, sw = 0;
         for (std::size_t j = 0; j < ns; ++j) {
           const std::size_t o = i * ns + j;
-          // Round-off relative to the coefficient vector: one component can be a small difference
-          // of larger terms (AVX-512 groups them otherwise than AVX2 and than the scalar loop).
+          // Round-off relative to the coefficient vector. A segment short against its distance d
+          // gets its coefficient from cos(theta_1) - cos(theta_2), a difference of nearly equal
+          // numbers that amplifies the round-off by up to ~d / L (~100 for these random segments and
+          // points); the vector kernel (AVX2 or AVX-512) and the scalar loop group the terms
+          // differently. Measured up to 7e-13 of the vector (AVX-512 against the clang -O1 build).
           const double size = std::abs(cx[o]) + std::abs(cy[o]) + std::abs(cz[o]) + 1e-300;
-          EXPECT_NEAR(cx[o], dx[o], 1e-13 * size);
-          EXPECT_NEAR(cy[o], dy[o], 1e-13 * size);
-          EXPECT_NEAR(cz[o], dz[o], 1e-13 * size);
+          EXPECT_NEAR(cx[o], dx[o], 1e-11 * size);
+          EXPECT_NEAR(cy[o], dy[o], 1e-11 * size);
+          EXPECT_NEAR(cz[o], dz[o], 1e-11 * size);
           su += s.g[j] * cx[o], sv += s.g[j] * cy[o], sw += s.g[j] * cz[o];
         }
         EXPECT_NEAR(su, a.u[i], 1e-12 * scale);
