@@ -501,7 +501,7 @@ struct VarIo {
 struct CubeWriter::Impl {
   std::string path;
   Schema schema;
-  std::string fingerprint, run_id;
+  std::string fingerprint, run_id, libraries;
   Hid file;
   SpaceReserve reserve;          // PATH.reserve: room for the last flush (space_reserve.hpp)
   std::size_t cache_bytes = 0;   // the raw-data chunk caches of all variables: what a flush may write
@@ -934,6 +934,7 @@ CubeWriter CubeWriter::open(const std::string& path) {
   try {
     Hid g = check(H5Gopen2(impl->file, "provenance", H5P_DEFAULT), H5Gclose, path, "open /provenance");
     impl->schema = parse_schema(read_string_dataset(g, "schema", path));
+    impl->libraries = read_string_dataset(g, "libraries", path);
   } catch (const std::exception& e) {
     fail(path, std::string("cannot read the schema back: ") + e.what());
   }
@@ -1181,6 +1182,10 @@ void CubeWriter::clear_strings_except(const std::vector<bool>& keep) {
 
 std::string CubeWriter::run_id() const {
   return impl_->run_id;
+}
+
+std::string CubeWriter::libraries() const {
+  return impl_->libraries;
 }
 
 std::string CubeWriter::plan_fingerprint() const {

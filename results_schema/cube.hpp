@@ -136,6 +136,9 @@ class CubeWriter {
   void clear_strings_except(const std::vector<bool>& keep);
   std::string plan_fingerprint() const;
   std::string run_id() const;  // empty for a cube written before run ids
+  // /provenance/libraries as the run that created the cube wrote it ("oneTBB ...; kernels avx512f; hdf5
+  // ...").
+  std::string libraries() const;
   const Schema& schema() const;
   const std::string& path() const;
 

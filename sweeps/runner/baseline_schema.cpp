@@ -6,6 +6,14 @@
 #include <set>
 
 namespace rs::runner {
+
+bool uses_free_wake(const sweep::Plan& plan) {
+  if (plan.base.inflow.model == InflowModel::free_wake) return true;
+  for (const auto& a : plan.spec.axes)
+    if (a.key == "inflow.model") return true;
+  return false;
+}
+
 namespace {
 
 // Dimension name for an axis: a study's named axis as written ("actuator"), else the field name of
@@ -28,14 +36,6 @@ std::vector<std::string> axis_dim_names(const sweep::Plan& plan) {
     names.push_back(f);
   }
   return names;
-}
-
-// Whether any case of the plan can run the free wake (its base, or an axis over inflow.model).
-bool uses_free_wake(const sweep::Plan& plan) {
-  if (plan.base.inflow.model == InflowModel::free_wake) return true;
-  for (const auto& a : plan.spec.axes)
-    if (a.key == "inflow.model") return true;
-  return false;
 }
 
 }  // namespace

@@ -25,6 +25,9 @@ inline constexpr const char* kStartMeanings =
 
 cube::Schema baseline_schema(const sweep::Plan& plan);
 
+// Whether any case of the plan can run the free wake (its base, or an axis over inflow.model).
+bool uses_free_wake(const sweep::Plan& plan);
+
 // Adds a variable of every case to a study's schema: dims = the case dims then `trailing`, with the
 // auxiliary coordinates of the case variables (a sampled sweep's axis values).
 void add_case_variable(cube::Schema& s, std::string name, std::vector<std::string> trailing,

@@ -67,6 +67,34 @@ std::vector<std::size_t> unravel(std::size_t id, const std::vector<std::size_t>&
   return index;
 }
 
+// "avx512f" from "oneTBB 2021.8; kernels avx512f; hdf5 1.10.8" (empty when not named).
+std::string kernel_set(const std::string& libraries) {
+  const std::string tag = "kernels ";
+  const std::size_t at = libraries.find(tag);
+  if (at == std::string::npos) return "";
+  const std::size_t from = at + tag.size();
+  return libraries.substr(from, libraries.find(';', from) - from);
+}
+
+// A resume runs the kernels' instruction set the cube was computed with where that matters (the
+// free wake: README, "Reproducible results across machines"); elsewhere the bits are the same and
+// it is only said.
+void check_kernels(const OutputRequest& req, const std::string& cube_libraries,
+                   std::vector<std::string>& notes) {
+  const std::string was = kernel_set(cube_libraries), now = kernel_set(req.provenance.libraries);
+  if (was.empty() || now.empty() || was == now) return;
+  if (req.kernels_matter)
+    throw std::invalid_argument(
+        "cannot resume: '" + req.cube + "' was computed with the " + was +
+        " kernels and this process runs the " + now +
+        " ones; free-wake cases computed with the two differ by more than round-off (README, \"Reproducible "
+        "results across machines\"): resume with ROTORSWEEP_SIMD=" +
+        (was == "avx512f" ? "avx512" : "avx2") +
+        " on a CPU that has that set, or move the cube aside to start over");
+  notes.push_back("'" + req.cube + "' was computed with the " + was + " kernels and this run uses the " +
+                  now + " ones: the same bits for its cases (no free wake)");
+}
+
 cube::CubeWriter create_cube(const OutputRequest& req, const std::string& run_id) {
   cube::Provenance prov = req.provenance;
   prov.run_id = run_id;
@@ -161,6 +189,7 @@ RunOutputs open_outputs(const OutputRequest& req) {
         cube::CubeWriter& writer = *opened;
         if (writer.plan_fingerprint() != req.provenance.plan_fingerprint)
           throw std::invalid_argument("cannot resume: '" + req.cube + "' was written for another plan");
+        check_kernels(req, writer.libraries(), notes);
         JournalHeader header =
             found.header.value_or(JournalHeader{req.provenance.plan_fingerprint, writer.run_id(), 0});
         header.cases = req.plan_size;

@@ -35,6 +35,9 @@ struct OutputRequest {
   std::size_t plan_size = 0;
   cube::Schema schema;          // of a new cube
   cube::Provenance provenance;  // of a new cube (its run_id is made here)
+  // Some case runs the free wake, whose results depend on the kernels' instruction set beyond
+  // round-off (kernels/simd_archs.hpp): a resume must run the set the cube was computed with.
+  bool kernels_matter = false;
 };
 
 struct FileCloser {

@@ -102,6 +102,7 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
   }
   request.plan_size = plan.size();
   request.schema = study_schema(plan);
+  request.kernels_matter = uses_free_wake(plan);
   cube::Provenance& prov = request.provenance;
   prov.config_toml = plan.spec.text;
   prov.cmdline = opt.cmdline;
