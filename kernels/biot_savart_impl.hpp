@@ -153,7 +153,7 @@ void coefficients_simd(Arch a, const SegmentSet& s, const PointSet& p, double* c
   }
 }
 
-// The vector kernels as functors of the architecture, for xsimd::dispatch (kernels/simd_archs.hpp).
+// The vector kernels as functors of the architecture, for rs::kernels::dispatch (kernels/simd_archs.hpp).
 template <class Arch>
 void BiotSavartVelocity::operator()(Arch a, VortexCore core, const SegmentSet& s, const PointSet& p,
                                     const VelocitySet& out) const {

@@ -29,9 +29,8 @@ bool choose_avx512() {
   if (v == "avx512") {
     if (!has)
       throw std::invalid_argument(
-          "ROTORSWEEP_SIMD = \"avx512\": this CPU has no AVX-512 (use \"avx2\", or leave it unset for the "
-          "best "
-          "the CPU has)");
+          "ROTORSWEEP_SIMD = \"avx512\": this CPU has no AVX-512 (use \"avx2\", or leave it unset "
+          "for the best the CPU has)");
     return true;
   }
   throw std::invalid_argument("ROTORSWEEP_SIMD = \"" + v +

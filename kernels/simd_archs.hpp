@@ -1,14 +1,14 @@
 #pragma once
 // The instruction sets the vector kernels are compiled for, best first. Each has its own translation
 // units (kernels/arch/*_<arch>.cpp, compiled with that set's flags: kernels/CMakeLists.txt), and
-// dispatch() below picks the best one the running CPU has, once per process: one binary runs AVX-512
-// where there is AVX-512 and AVX2 + FMA elsewhere (the portable floor; the rest of the build is AVX2
-// without FMA instructions, CMakeLists.txt says why).
+// dispatch() below picks the best one the running CPU has (unless ROTORSWEEP_SIMD pins one, below),
+// once per process: one binary runs AVX-512 where there is AVX-512 and AVX2 + FMA elsewhere (the
+// portable floor; the rest of the build is AVX2 without FMA instructions, CMakeLists.txt says why).
 //
 // The two sets round differently (the same sums in other groupings), so a case run with AVX-512 and
 // the same case run with AVX2 agree to round-off in the kernels and, after trim and wake iterations
 // stopped at their tolerances, to within those tolerances, not bit for bit (README, "Reproducible
-// results"). The environment variable ROTORSWEEP_SIMD pins the set for a study spread over machines
+// results across machines"). The environment variable ROTORSWEEP_SIMD pins the set for a study spread over machines
 // of both kinds: "avx2" (every CPU of the floor), "avx512" (refused where the CPU lacks it); unset or
 // empty, the best the CPU has.
 #include <utility>

@@ -15,6 +15,12 @@ foreach(file ${RS_UNIT_TESTS})
   endif()
   target_include_directories(test_${name} PRIVATE ${CMAKE_SOURCE_DIR})
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  # The kernels' tests again with the AVX2 code pinned (kernels/simd_archs.hpp): on a CPU with
+  # AVX-512 the run above tests only the AVX-512 code, and the AVX2 code is what other machines run.
+  if(module STREQUAL "kernels")
+    add_test(NAME ${name}.avx2 COMMAND test_${name})
+    set_tests_properties(${name}.avx2 PROPERTIES LABELS unit ENVIRONMENT ROTORSWEEP_SIMD=avx2)
+  endif()
   list(APPEND RS_UNIT_TEST_TARGETS test_${name})
 endforeach()
 add_custom_target(unit_tests DEPENDS ${RS_UNIT_TEST_TARGETS})

@@ -1,6 +1,7 @@
 // rotorsweep: batch engine for helicopter-rotor vibration studies. See README.md.
 #include <iostream>
 #include <stdexcept>
+#include <string>
 
 #include "engine/config/config_error.hpp"
 #include "kernels/simd_archs.hpp"
@@ -18,11 +19,25 @@ int main(int argc, char** argv) {
   rs::cli::register_keys_command(app);
   rs::cli::register_rom_command(app);
   rs::cli::register_run_commands(app, argc, argv);
-  try {
-    rs::kernels::kernels_use_avx512();  // a bad ROTORSWEEP_SIMD is refused before any work
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "rotorsweep: " << e.what() << '\n';
-    return 2;
+  // A bad ROTORSWEEP_SIMD is refused before a command that computes starts (inside a sweep it would
+  // fail every case). Help, the version and the commands that run no kernel (reading cubes and
+  // specs, listing keys, the modes) do not look at it.
+  bool computes = true, command_seen = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h" || a == "--version") computes = false;
+    if (!command_seen && !a.empty() && a[0] != '-') {
+      command_seen = true;
+      if (a == "keys" || a == "modes" || a == "validate" || a == "plan" || a == "inspect") computes = false;
+    }
+  }
+  if (computes) {
+    try {
+      rs::kernels::kernels_use_avx512();
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "rotorsweep: " << e.what() << '\n';
+      return 2;
+    }
   }
   try {
     app.parse(argc, argv);

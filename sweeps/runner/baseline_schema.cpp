@@ -1,5 +1,6 @@
 #include "sweeps/runner/baseline_schema.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -10,7 +11,9 @@ namespace rs::runner {
 bool uses_free_wake(const sweep::Plan& plan) {
   if (plan.base.inflow.model == InflowModel::free_wake) return true;
   for (const auto& a : plan.spec.axes)
-    if (a.key == "inflow.model") return true;
+    if (a.key == "inflow.model" &&
+        (a.labels.empty() || std::find(a.labels.begin(), a.labels.end(), "free_wake") != a.labels.end()))
+      return true;
   return false;
 }
 

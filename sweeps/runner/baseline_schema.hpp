@@ -25,7 +25,8 @@ inline constexpr const char* kStartMeanings =
 
 cube::Schema baseline_schema(const sweep::Plan& plan);
 
-// Whether any case of the plan can run the free wake (its base, or an axis over inflow.model).
+// Whether any case of the plan can run the free wake (its base, or an axis over inflow.model with
+// "free_wake" among its values).
 bool uses_free_wake(const sweep::Plan& plan);
 
 // Adds a variable of every case to a study's schema: dims = the case dims then `trailing`, with the

@@ -189,7 +189,6 @@ RunOutputs open_outputs(const OutputRequest& req) {
         cube::CubeWriter& writer = *opened;
         if (writer.plan_fingerprint() != req.provenance.plan_fingerprint)
           throw std::invalid_argument("cannot resume: '" + req.cube + "' was written for another plan");
-        check_kernels(req, writer.libraries(), notes);
         JournalHeader header =
             found.header.value_or(JournalHeader{req.provenance.plan_fingerprint, writer.run_id(), 0});
         header.cases = req.plan_size;
@@ -199,6 +198,7 @@ RunOutputs open_outputs(const OutputRequest& req) {
                                       (writer.run_id().empty() ? "?" : writer.run_id()) +
                                       ", the journal's run " + (header.run.empty() ? "?" : header.run) +
                                       "): put its own cube back, or remove both to start over");
+        check_kernels(req, writer.libraries(), notes);
         // A case counts as done only where the cube holds the status the journal committed.
         const std::vector<std::int8_t> status = writer.case_status();
         std::unordered_map<std::size_t, int> done;

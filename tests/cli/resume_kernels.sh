@@ -18,19 +18,20 @@ PY=python3
 [ -x /usr/bin/python3 ] && PY=/usr/bin/python3
 source "$SRC/tests/support/cheap_case.sh"
 cd "$TMP"
-spec() {  # $1: name, $2: inflow model
+spec() {  # $1: name, $2: the inflow's keys (the refusal comes before any case: one cheap case each)
   cat <<TOML
 [sweep]
 name = "$1"
 [base]
 $(cheap_base)
-inflow.model = "$2"
+$2
 [axes]
-"flight.mu" = [0.25, 0.3]
+"flight.mu" = [0.3]
 TOML
 }
-spec wake free_wake >wake.toml
-spec plain uniform >plain.toml
+spec wake 'inflow.model = "free_wake"
+wake.turns = 2' >wake.toml
+spec plain 'inflow.model = "uniform"' >plain.toml
 export ROTORSWEEP_SIMD=avx2
 "$BIN" run wake.toml -o wake.h5 >/dev/null 2>wake.err || fail "free-wake run exited $?: $(tail -3 wake.err)"
 "$BIN" run plain.toml -o plain.h5 >/dev/null 2>plain.err || fail "uniform run exited $?: $(tail -3 plain.err)"
@@ -45,11 +46,14 @@ for f in sys.argv[1:]:
         d[()] = libs.replace("kernels fma3+avx2", "kernels avx512f")
 PY
 cp wake.h5 wake.before
+cp wake.h5.journal journal.before
 "$BIN" run wake.toml -o wake.h5 --resume >/dev/null 2>resume.err
 [ $? -eq 2 ] || fail "resuming a free-wake cube of the other kernels must be exit 2: $(cat resume.err)"
 grep -q "cannot resume: 'wake.h5' was computed with the avx512f kernels and this process runs the fma3+avx2 ones" resume.err &&
   grep -q "ROTORSWEEP_SIMD=avx512" resume.err || fail "the refusal does not say what to do: $(cat resume.err)"
 cmp -s wake.h5 wake.before || fail "a refused resume changed the cube"
+cmp -s wake.h5.journal journal.before || fail "a refused resume changed the journal"
+for f in wake.h5.lock wake.h5.reserve wake.h5.snapshot; do [ -e $f ] && fail "a refused resume left $f"; done
 "$BIN" run plain.toml -o plain.h5 --resume >/dev/null 2>presume.err ||
   fail "resuming a uniform-inflow cube of the other kernels exited $?: $(cat presume.err)"
 grep -q "computed with the avx512f kernels and this run uses the fma3+avx2 ones: the same bits" presume.err ||

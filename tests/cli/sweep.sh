@@ -109,19 +109,35 @@ assert 0.2 <= mu[0] < 0.25 <= mu[1] < 0.3, mu   # one point per stratum
 assert (ds["case_status"].values == 0).all()
 PY
 
+# interrupt SIGNAL SPEC CUBE AT DONE: runs SPEC into CUBE on one thread and sends SIGNAL once the
+# journal has AT lines (its header and AT - 1 commits); a run that was done first (DONE lines) is
+# tried again from scratch, at most five times (a cheap case takes ~0.15 s on a fast machine, and the
+# last commits can come ~80 ms apart). The journal is read with bash builtins every 5 ms. Sets st to
+# the run's exit status; fails when every try finished first.
+interrupt() {
+  local attempt pid lines
+  for attempt in 1 2 3 4 5; do
+    rm -f "$3" "$3".*
+    "$BIN" run "$2" --threads 1 -o "$3" >/dev/null 2>&1 &
+    pid=$!
+    for _ in $(seq 1 2000); do
+      if [ -f "$3.journal" ]; then
+        mapfile -t lines <"$3.journal"
+        [ ${#lines[@]} -ge "$4" ] && break
+      fi
+      sleep 0.005
+    done
+    kill -"$1" $pid 2>/dev/null
+    wait $pid 2>/dev/null
+    st=$?
+    mapfile -t lines <"$3.journal"
+    [ ${#lines[@]} -lt "$5" ] && return 0
+  done
+  fail "$3: the run finished before $1 could stop it (5 tries)"
+}
+
 # Kill -9 in the middle, resume, compare with the uninterrupted run.
-"$BIN" run spec.toml --threads 1 -o killed.h5 >/dev/null 2>&1 &
-pid=$!
-for _ in $(seq 1 2000); do
-  if [ -f killed.h5.journal ]; then
-    mapfile -t lines <killed.h5.journal
-    [ ${#lines[@]} -ge 3 ] && break
-  fi
-  sleep 0.005
-done
-kill -9 $pid 2>/dev/null
-wait $pid 2>/dev/null
-[ "$(wc -l <killed.h5.journal)" -lt 7 ] || fail "the run finished before it could be killed"
+interrupt KILL spec.toml killed.h5 3 7
 "$BIN" run spec.toml --threads 2 -o killed.h5 --resume >/dev/null 2>&1 || fail "resume exited $?"
 $PY - <<'PY' || fail "resumed cube differs from the uninterrupted one"
 import xarray as xr
@@ -133,15 +149,7 @@ PY
 
 # A walltime warning (SIGUSR1, as Slurm's --signal sends) stops the intake: in-flight cases are
 # committed, the exit status is 10, and --resume completes the cube.
-"$BIN" run spec.toml --threads 1 -o term.h5 >/dev/null 2>&1 &
-pid=$!
-for _ in $(seq 1 200); do
-  [ -f term.h5.journal ] && [ "$(wc -l <term.h5.journal)" -ge 2 ] && break
-  sleep 0.05
-done
-kill -USR1 $pid
-wait $pid
-st=$?
+interrupt USR1 spec.toml term.h5 2 7
 [ $st -eq 10 ] || fail "SIGUSR1: exit $st, expected 10"
 "$BIN" run spec.toml -o term.h5 --resume >/dev/null 2>&1 || fail "resume after SIGUSR1 exited $?"
 "$BIN" inspect term.h5 >inspect.txt || fail "inspect exited $?"
@@ -202,25 +210,7 @@ for v in ds.data_vars:
     if v != "wall_time_s":
         assert ds[v].equals(b[v]), v
 PY
-# The journal's first commit can come only ~80 ms before its last on a fast machine: the poll counts
-# lines with bash builtins (no process per look) every 5 ms, and a run that still finished before
-# the kill is tried again from scratch (at most five times).
-for attempt in 1 2 3 4 5; do
-  rm -f pkilled.h5 pkilled.h5.*
-  "$BIN" run prereq.toml --threads 1 -o pkilled.h5 >/dev/null 2>&1 &
-  pid=$!
-  for _ in $(seq 1 2000); do
-    if [ -f pkilled.h5.journal ]; then
-      mapfile -t lines <pkilled.h5.journal
-      [ ${#lines[@]} -ge 2 ] && break
-    fi
-    sleep 0.005
-  done
-  kill -9 $pid 2>/dev/null
-  wait $pid 2>/dev/null
-  [ "$(wc -l <pkilled.h5.journal)" -lt 5 ] && break
-done
-[ "$(wc -l <pkilled.h5.journal)" -lt 5 ] || fail "the prerequisite run finished before it could be killed (5 tries)"
+interrupt KILL prereq.toml pkilled.h5 2 5
 "$BIN" run prereq.toml --threads 2 -o pkilled.h5 --resume >/dev/null 2>&1 || fail "prereq resume exited $?"
 $PY - <<'PY' || fail "resumed prerequisite cube differs from the uninterrupted one"
 import xarray as xr
