@@ -8,9 +8,9 @@
 // The two sets round differently (the same sums in other groupings), so a case run with AVX-512 and
 // the same case run with AVX2 agree to round-off in the kernels and, after trim and wake iterations
 // stopped at their tolerances, to within those tolerances, not bit for bit (README, "Reproducible
-// results across machines"). The environment variable ROTORSWEEP_SIMD pins the set for a study spread over machines
-// of both kinds: "avx2" (every CPU of the floor), "avx512" (refused where the CPU lacks it); unset or
-// empty, the best the CPU has.
+// results across machines"). The environment variable ROTORSWEEP_SIMD pins the set for a study
+// spread over machines of both kinds: "avx2" (every CPU of the floor), "avx512" (refused where the
+// CPU lacks it); unset or empty, the best the CPU has.
 #include <utility>
 #include <xsimd/xsimd.hpp>
 
