@@ -55,7 +55,7 @@ if(ROTORSWEEP_SANITIZE)
 endif()
 if(ROTORSWEEP_TSAN)
   # Debian's libtbb is not instrumented: its headers are left out of the instrumentation and the sweep
-  # runner states the graph's ordering (sweeps/runner/tsan_annotations.hpp). The ignorelist is clang's.
+  # runner states the graph's ordering (engine/tsan_annotations.hpp). The ignorelist is clang's.
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "ROTORSWEEP_TSAN needs clang (for -fsanitize-ignorelist): configure with CC=clang CXX=clang++")
   endif()

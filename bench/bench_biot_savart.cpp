@@ -229,10 +229,14 @@ int main(int argc, char** argv) {
       "%.0f %% (target >= 50 %%)\n",
       gflops / 1e9, kFlopsPerInteraction, peak / 1e9, mhz, 4.0 * lanes,
       peak > 0 ? 100.0 * gflops / peak : 0.0);
+  // The bound is timed on AVX2 batches (this file is compiled for the build's floor): it bounds the
+  // AVX2 kernel, not the AVX-512 one, which does the same operations on twice the lanes.
   std::printf(
       "  bound of 3 square roots + 1 division per interaction (4-lane AVX2, those operations alone): "
-      "%.1f M interactions/s; the kernel reaches %.0f %% of it; 10x the OLAF-style loop would need %.0f %%\n",
-      bound / 1e6, 100.0 * (n / simd_s) / bound, 100.0 * 10.0 * (n / olaf_s) / bound);
+      "%.1f M interactions/s; the kernel reaches %.0f %% of it%s; 10x the OLAF-style loop would need %.0f "
+      "%%\n",
+      bound / 1e6, 100.0 * (n / simd_s) / bound,
+      lanes > 4 ? " (it runs on 8 lanes: the bound is AVX2's)" : "", 100.0 * 10.0 * (n / olaf_s) / bound);
   std::printf("  same field: max relative difference OLAF-style vs xsimd %.1e, scalar vs xsimd %.1e\n",
               std::max({max_rel_diff(ou, vu), max_rel_diff(ov, vv), max_rel_diff(ow, vw)}),
               std::max({max_rel_diff(ru, vu), max_rel_diff(rv, vv), max_rel_diff(rw, vw)}));

@@ -14,6 +14,7 @@
 #include "engine/inflow/momentum.hpp"
 #include "engine/inflow/update_checks.hpp"
 #include "engine/inflow/wake_lattice.hpp"
+#include "engine/tsan_annotations.hpp"
 
 namespace rs::inflow {
 namespace {
@@ -37,7 +38,15 @@ double at_radius(std::span<const double> r, const double* f, double x) {
 
 template <class F>
 void for_each_step(int J, F&& f) {
+#ifdef RS_TSAN
+  // ThreadSanitizer cannot follow oneTBB's hand-over of a loop's ranges between threads (Debian's
+  // libtbb is not instrumented: engine/tsan_annotations.hpp) and reports TBB's own partitioner. The
+  // steps are independent (each writes only its own rows: the same bits for any thread count,
+  // tests/unit/inflow_free_wake.cpp), so the sanitizer build runs them in order.
+  for (int j = 0; j < J; ++j) f(j);
+#else
   tbb::this_task_arena::isolate([&] { tbb::parallel_for(0, J, [&](int j) { f(j); }); });
+#endif
 }
 
 WakeSetup ascending_stations(WakeSetup s, std::vector<int>& order) {

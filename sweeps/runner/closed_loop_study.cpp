@@ -10,7 +10,7 @@
 #include "engine/case/closed_loop.hpp"
 #include "engine/case/control_runs.hpp"
 #include "engine/case/run_case.hpp"
-#include "sweeps/runner/tsan_annotations.hpp"
+#include "engine/tsan_annotations.hpp"
 #include "sweeps/runner/wall_clock.hpp"
 #include "sweeps/spec/sensitivity_points.hpp"
 

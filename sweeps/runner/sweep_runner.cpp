@@ -20,6 +20,7 @@
 
 #include "engine/config/config_loader.hpp"
 #include "engine/config/table_files.hpp"
+#include "engine/tsan_annotations.hpp"
 #include "kernels/simd_archs.hpp"
 #include "rotorsweep/version.hpp"
 #include "sweeps/runner/baseline_schema.hpp"
@@ -33,7 +34,6 @@
 #include "sweeps/runner/sensitivity_runs.hpp"
 #include "sweeps/runner/sensitivity_schema.hpp"
 #include "sweeps/runner/stop_signals.hpp"
-#include "sweeps/runner/tsan_annotations.hpp"
 
 namespace rs::runner {
 namespace {

@@ -8,7 +8,9 @@
 // acquires it after the wait. Bodies that overlap in time are still unordered, so a race
 // between two concurrent solvers, or a solver and the writer, is still found; what is asserted is only
 // what TBB guarantees: a message is received after it was sent, and the graph's end after every body.
-// Elsewhere these are no-ops.
+// A parallel loop inside a case (the free wake's steps, engine/inflow/free_wake.cpp) runs in order in
+// that build instead: TBB's partitioner hands its ranges over through atomics ThreadSanitizer sees
+// only in part. Elsewhere these are no-ops.
 #if defined(__has_feature)
 #if __has_feature(thread_sanitizer)
 #define RS_TSAN 1
@@ -23,7 +25,7 @@ extern "C" void __tsan_acquire(void* addr);
 extern "C" void __tsan_release(void* addr);
 #endif
 
-namespace rs::runner {
+namespace rs {
 
 inline void tsan_acquire([[maybe_unused]] const void* sync) {
 #ifdef RS_TSAN
@@ -49,4 +51,4 @@ class TsanBody {
   const void* sync_;
 };
 
-}  // namespace rs::runner
+}  // namespace rs
