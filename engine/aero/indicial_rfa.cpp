@@ -90,6 +90,12 @@ RfaCoeffs leishman_nguyen_coeffs(double mach, bool quasi_steady_noncirculatory) 
   return c;
 }
 
+void scale_circulatory_lift(RfaCoeffs& c, double factor) {
+  c.C0.row(0) *= factor;
+  c.E[0].row(0) *= factor;
+  c.E[1].row(0) *= factor;
+}
+
 RfaCoeffs jones_coeffs() {
   RfaCoeffs c;
   c.n_lags = 2;

@@ -22,6 +22,11 @@ RfaCoeffs leishman_nguyen_coeffs(double mach, bool quasi_steady_noncirculatory =
 // right-hand side.
 void leishman_nguyen_coeffs(double mach, bool quasi_steady_noncirculatory, RfaCoeffs& c);
 
+// Multiplies the circulatory lift of a generated set (either above: C0's lift row and lags 0-1) by
+// `factor`, e.g. a measured lift slope over the set's own (2 pi / beta, 2 pi). The non-circulatory
+// (apparent-mass) terms stay.
+void scale_circulatory_lift(RfaCoeffs& c, double factor);
+
 // Incompressible check: R.T. Jones' approximation of Wagner's function,
 // phi = 1 - 0.165 e^{-0.0455 s} - 0.335 e^{-0.3 s}, lift slope 2 pi, plus Theodorsen's exact
 // apparent-mass terms for pitch about the quarter chord as C1. 2 lags. Mach is ignored.

@@ -2,7 +2,10 @@
 // Shape-preserving piecewise cubic Hermite interpolation (Fritsch-Carlson slopes with the
 // three-point, shape-preserving end conditions used by MATLAB's pchip), the scheme the seed uses
 // to interpolate RFA coefficients between flight conditions (text after eq. 4.17).
+#include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 namespace rs::aero::pchip {
 
@@ -42,5 +45,27 @@ inline double hermite(double x0, double x1, double y0, double y1, double d0, dou
   return (2 * t3 - 3 * t2 + 1) * y0 + (t3 - 2 * t2 + t) * hh * d0 + (-2 * t3 + 3 * t2) * y1 +
          (t3 - t2) * hh * d1;
 }
+
+// A curve y(x) through nodes, PCHIP between them and held at the end values outside (C1 inside).
+class Curve {
+ public:
+  Curve() = default;
+  Curve(std::vector<double> x, std::vector<double> y) : x_(std::move(x)), y_(std::move(y)), d_(x_.size()) {
+    const int n = static_cast<int>(x_.size());
+    for (int k = 0; k < n; ++k)
+      d_[k] = slope(
+          n, k, [&](int i) { return x_[i]; }, [&](int i) { return y_[i]; });
+  }
+  double operator()(double x) const {
+    const int n = static_cast<int>(x_.size());
+    if (n == 1 || !(x > x_.front())) return y_.front();
+    if (x >= x_.back()) return y_.back();
+    const int k = static_cast<int>(std::upper_bound(x_.begin(), x_.end(), x) - x_.begin()) - 1;
+    return hermite(x_[k], x_[k + 1], y_[k], y_[k + 1], d_[k], d_[k + 1], x);
+  }
+
+ private:
+  std::vector<double> x_, y_, d_;
+};
 
 }  // namespace rs::aero::pchip

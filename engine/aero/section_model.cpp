@@ -67,6 +67,20 @@ double profile_drag(const SectionParams& p, double alpha) {
   return p.cd0 + p.cd1 * alpha + p.cd2 * alpha * alpha;
 }
 
+// The attached-flow parts that do not come from the RFA, from the airfoil table or the configuration.
+struct StaticParts {
+  double cl0, cm0, cd;
+};
+StaticParts static_parts(const SectionParams& p, double mach, double alpha) {
+  if (!p.airfoil) return {0.0, p.cm0, profile_drag(p, alpha)};
+  return {p.airfoil->cl0(mach), p.airfoil->cm0(mach), p.airfoil->drag_polar(mach)(alpha)};
+}
+
+StallDeficit deficit(const SectionParams& p, double mach, double alpha_l, double alpha_md) {
+  return p.airfoil ? p.airfoil->deficit(mach, alpha_l, alpha_md)
+                   : stall_deficit(p.onera, mach, alpha_l, alpha_md);
+}
+
 }  // namespace
 
 SectionParams make_section_params(const rs::AeroConfig& cfg, double semichord, int n_stations) {
@@ -96,6 +110,10 @@ SectionParams make_section_params(const rs::AeroConfig& cfg, double semichord, i
     p.quasi_steady_noncirculatory = cfg.quasi_steady_noncirculatory;
     p.n_lags = leishman_nguyen_coeffs(0.3, p.quasi_steady_noncirculatory).n_lags;
   }
+  if (!cfg.airfoil_table.empty())
+    p.airfoil =
+        std::make_shared<const StaticAirfoil>(C81Table::load(cfg.airfoil_table), cfg.airfoil_fit_min_deg,
+                                              cfg.airfoil_fit_max_deg, cfg.airfoil_table);
   select_lag_rows(p);
   return p;
 }
@@ -111,13 +129,14 @@ int rfa_coefficients(const SectionParams& p, double mach, double alpha, RfaCoeff
   switch (p.source) {
     case RfaSource::jones:
       out = jones_coeffs();
-      return 0;
+      break;
     case RfaSource::table:
       return p.table->evaluate(mach, alpha * kDeg, out);
     case RfaSource::leishman_nguyen:
+      leishman_nguyen_coeffs(mach, p.quasi_steady_noncirculatory, out);
       break;
   }
-  leishman_nguyen_coeffs(mach, p.quasi_steady_noncirculatory, out);
+  if (p.airfoil) scale_circulatory_lift(out, p.airfoil->lift_slope(mach) / out.C0(0, 0));
   return 0;
 }
 
@@ -149,7 +168,7 @@ void section_derivatives(const SectionParams& p, const double* x, const SectionI
         s.gain[(2 * k + 1) * kBlock + i] = c.E[m](j, 1);
       }
       if (p.stall) {
-        const StallDeficit d = stall_deficit(p.onera, u.mach[st], x[(o + 6) * n + st], x[(o + 7) * n + st]);
+        const StallDeficit d = deficit(p, u.mach[st], x[(o + 6) * n + st], x[(o + 7) * n + st]);
         const OneraCoeffs oc = onera_coeffs(p.onera, d.dcl);
         s.dc[i] = d.dcl;
         s.dc[kBlock + i] = d.dcm;
@@ -199,7 +218,9 @@ void section_outputs(const SectionParams& p, const double* x, const SectionInput
     for (int k = 0; k < p.n_lag_states; ++k) lag(p.lag_row[k]) += x[k * n + i];
     // Seed 4.12 / 4.17.
     const Eigen::Vector3d fa = (c.C0 * h + c.C1 * hd * (b / U) + lag) / U;
-    double cl = fa(0), cm = fa(1) + p.cm0, cd = fa(2) + profile_drag(p, u.alpha[i]);
+    const StaticParts sp = static_parts(p, u.mach[i], u.alpha[i]);
+    double cl = fa(0), cm = fa(1) + sp.cm0, cd = fa(2) + sp.cd;
+    if (p.airfoil) cl += sp.cl0;
     if (p.stall) {  // seed 4.19-4.22: C_jS = Gamma_j / U
       cl += x[(o + 0) * n + i] / U;
       cm += x[(o + 1) * n + i] / U;
@@ -231,7 +252,7 @@ void section_initial_state(const SectionParams& p, const SectionInputs& u, doubl
       x[k * n + i] = c.E[m].row(p.lag_row[k]).dot(hd) / (ub * c.gamma[m]);
     }
     if (!p.stall) continue;
-    const StallDeficit d = stall_deficit(p.onera, u.mach[i], u.alpha[i], u.alpha[i]);
+    const StallDeficit d = deficit(p, u.mach[i], u.alpha[i], u.alpha[i]);
     const OneraCoeffs oc = onera_coeffs(p.onera, d.dcl);
     const double dc[3] = {d.dcl, d.dcm, d.dcd};
     for (int j = 0; j < 3; ++j) {

@@ -16,6 +16,7 @@
 #include "engine/aero/onera_stall.hpp"
 #include "engine/aero/rfa_coeffs.hpp"
 #include "engine/aero/rfa_table.hpp"
+#include "engine/aero/static_airfoil.hpp"
 #include "engine/config/case_config.hpp"
 
 namespace rs::aero {
@@ -38,6 +39,10 @@ struct SectionParams {
   bool quasi_steady_noncirculatory = false;  // Leishman-Nguyen only (see indicial_rfa.hpp)
   OneraParams onera;
   double cd0 = 0.0, cd1 = 0.0, cd2 = 0.0, cm0 = 0.0;
+  // Set when aero.airfoil_table names a C81 table: its linear part replaces the lift slope of a
+  // generated RFA set (Leishman-Nguyen, Jones; a user RFA table keeps its own), cd0-cd2 and cm0, and
+  // adds its zero-lift C_l; its deficits replace the ONERA closed forms.
+  std::shared_ptr<const StaticAirfoil> airfoil;
 };
 
 // Built once; loads the table when cfg.rfa_table is non-empty (rs::ConfigError on a bad file).

@@ -3,6 +3,7 @@
 #include "engine/actuators/afc_schedule.hpp"
 #include "engine/actuators/microflap_table.hpp"
 #include "engine/aero/rfa_table.hpp"
+#include "engine/aero/static_airfoil.hpp"
 #include "engine/config/config_error.hpp"
 #include "engine/config/input_file.hpp"
 #include "engine/config/table_files.hpp"
@@ -14,6 +15,9 @@ void check_table_files(const CaseConfig& cfg, const std::function<std::string(st
     try {
       if (f.key == "aero.rfa_table") {
         (void)aero::RfaTable::load(f.path);
+      } else if (f.key == "aero.airfoil_table") {
+        (void)aero::StaticAirfoil(aero::C81Table::load(f.path), cfg.aero.airfoil_fit_min_deg,
+                                  cfg.aero.airfoil_fit_max_deg, f.path);
       } else if (f.key == "actuator.afc_table") {
         (void)actuators::AfcSchedule::load(f.path);
       } else if (f.key == "actuator.microflap_table") {

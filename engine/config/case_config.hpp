@@ -61,6 +61,11 @@ struct AeroConfig {
   double onera_a0 = 0.3, onera_a2 = 0.2, onera_r0 = 0.2, onera_r2 = 0.2, onera_e2 = -2.86;  // C
   double onera_tau_lift = 8.0, onera_tau_moment = 2.0, onera_tau_drag = 2.0;                // semichords, S
   double alpha_critical_deg = 15.0;  // alpha_cr = this * (1 - M^2), S
+  // Optional C81 table of static C_l, C_d, C_m (engine/aero/static_airfoil.hpp): it replaces the lift
+  // slope 2 pi / beta, the drag polar, cm0 and the ONERA closed forms; its linear part is fitted over
+  // [airfoil_fit_min_deg, airfoil_fit_max_deg], E.
+  std::string airfoil_table;
+  double airfoil_fit_min_deg = -2.0, airfoil_fit_max_deg = 2.0;
 };
 
 struct FlightConfig {

@@ -396,6 +396,10 @@ void validate(const CaseConfig& c) {
          "actuator.segment_center +- actuator.segment_length / 2 = [" + num(lo) + ", " + num(hi) +
              "] must lie within [aero.root_cutout, 1] = [" + num(c.aero.root_cutout) + ", 1]");
   }
+  need(c.aero.airfoil_fit_min_deg < c.aero.airfoil_fit_max_deg,
+       "aero.airfoil_fit_min_deg = " + num(c.aero.airfoil_fit_min_deg) +
+           " must be below aero.airfoil_fit_max_deg = " + num(c.aero.airfoil_fit_max_deg) +
+           " (the alpha window of the airfoil table's linear part)");
   if (c.actuator.kind == ActuatorKind::microflap) {
     need(c.actuator.microflap_delta0 <= c.actuator.microflap_max,
          "actuator.microflap_delta0 = " + num(c.actuator.microflap_delta0) +
@@ -440,6 +444,26 @@ std::vector<std::string> config_warnings(const CaseConfig& c) {
   if (c.flight.trim == TrimMode::propulsive && c.flight.shaft_angle_deg != 0.0) {
     w.push_back("flight.shaft_angle_deg = " + format_double(c.flight.shaft_angle_deg) +
                 " is unused: propulsive trim solves for the shaft angle");
+  }
+  if (!c.aero.airfoil_table.empty()) {
+    const auto unused = [&](std::string_view key, double v, double dv) {
+      if (v != dv)
+        w.push_back("aero." + std::string(key) + " = " + format_double(v) +
+                    " is unused: aero.airfoil_table is set");
+    };
+    unused("cd0", c.aero.cd0, d.aero.cd0);
+    unused("cd1", c.aero.cd1, d.aero.cd1);
+    unused("cd2", c.aero.cd2, d.aero.cd2);
+    unused("cm0", c.aero.cm0, d.aero.cm0);
+    unused("alpha_critical_deg", c.aero.alpha_critical_deg, d.aero.alpha_critical_deg);
+  } else {
+    const auto unused = [&](std::string_view key, double v, double dv) {
+      if (v != dv)
+        w.push_back("aero." + std::string(key) + " = " + format_double(v) +
+                    " is unused: aero.airfoil_table is empty");
+    };
+    unused("airfoil_fit_min_deg", c.aero.airfoil_fit_min_deg, d.aero.airfoil_fit_min_deg);
+    unused("airfoil_fit_max_deg", c.aero.airfoil_fit_max_deg, d.aero.airfoil_fit_max_deg);
   }
   if (!c.aero.rfa_table.empty() && c.aero.indicial != d.aero.indicial) {
     w.push_back("aero.indicial = \"" + std::string(to_string(c.aero.indicial)) +

@@ -242,6 +242,9 @@ std::vector<KeyInfo> build_registry() {
       RS_KEY(real, aero, onera_tau_moment, "semichords", {ex(0), in(100)}, "S", "ONERA stall time delay of the pitching moment"),
       RS_KEY(real, aero, onera_tau_drag, "semichords", {ex(0), in(100)}, "S", "ONERA stall time delay of drag"),
       RS_KEY(real, aero, alpha_critical_deg, "deg", {ex(0), in(30)}, "S", "Static stall angle at M = 0: alpha_cr = this * (1 - M^2)"),
+      RS_KEY(text, aero, airfoil_table, "", "C81 table of static C_l, C_d, C_m against alpha and Mach, relative to the working directory; empty: lift slope 2 pi / beta, the aero.cd0-cd2 polar, aero.cm0 and the seed's ONERA closed forms (4.24-4.26) with aero.alpha_critical_deg"),
+      RS_KEY(real, aero, airfoil_fit_min_deg, "deg", {in(-20), in(20)}, "E", "Lower end of the alpha window over which the linear part of aero.airfoil_table (lift slope, zero-lift C_l, drag polar, C_m0) is fitted"),
+      RS_KEY(real, aero, airfoil_fit_max_deg, "deg", {in(-20), in(20)}, "E", "Upper end of that window; must exceed aero.airfoil_fit_min_deg"),
       // ---- [flight] ------------------------------------------------------------------------------------
       RS_KEY(real, flight, mu, "1", {in(0), ex(1)}, "S", "Advance ratio V / (Omega R); < 1, beyond it the whole retreating side is in reverse flow"),
       RS_KEY(real, flight, CW, "1", {in(1e-4), ex(0.05)}, "S", "Weight coefficient C_W = W / (rho pi R^2 (Omega R)^2); below 1e-4 (50 times below the Bo-105's) a rotor carries nothing to trim"),

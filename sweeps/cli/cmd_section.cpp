@@ -15,7 +15,7 @@ namespace rs::cli {
 namespace {
 
 struct SectionOptions {
-  std::string motion = "pitch", model = "leishman_nguyen", table;
+  std::string motion = "pitch", model = "leishman_nguyen", table, airfoil;
   double mean_deg = 0.0, amp_deg = NAN, k = NAN, mach = NAN, length = 20.0;
   int cycles = 3;
   bool json = false, no_stall = false, quasi_steady = false;
@@ -57,6 +57,7 @@ void run(const SectionOptions& o) {
     throw Exit(2, "section: --model must be leishman_nguyen or jones, not '" + o.model + "'");
   }
   cfg.rfa_table = o.table;
+  cfg.airfoil_table = o.airfoil;
   cfg.dynamic_stall = !o.no_stall;
   // The standalone section keeps every indicial lag as a state (the rotor case folds the fast
   // non-circulatory ones into apparent mass; --quasi-steady-noncirculatory does the same here).
@@ -102,6 +103,9 @@ void register_section_command(CLI::App& app) {
   sub->add_option("--length", opt->length, "semichords after the step (step)")->capture_default_str();
   sub->add_option("--model", opt->model, "leishman_nguyen or jones")->capture_default_str();
   sub->add_option("--rfa-table", opt->table, "CSV table of RFA coefficients (docs/rfa_table.md)");
+  sub->add_option(
+      "--airfoil-table", opt->airfoil,
+      "C81 table of static C_l, C_d, C_m (docs/airfoil_table.md): lift slope, polar and stall from it");
   sub->add_flag("--no-stall", opt->no_stall, "switch the ONERA dynamic-stall model off");
   sub->add_flag("--quasi-steady-noncirculatory", opt->quasi_steady,
                 "fold the fast non-circulatory lags into apparent mass, as the rotor case does");

@@ -32,7 +32,8 @@ namespace {
   X(aero, cd1) X(aero, cd2) X(aero, cm0) X(aero, dynamic_stall) X(aero, reverse_flow) X(aero, quasi_steady_noncirculatory)                    \
   X(aero, onera_a0) X(aero, onera_a2) X(aero, onera_r0) X(aero, onera_r2) X(aero, onera_e2)              \
   X(aero, onera_tau_lift) X(aero, onera_tau_moment) X(aero, onera_tau_drag)                              \
-  X(aero, alpha_critical_deg)                                                                            \
+  X(aero, alpha_critical_deg) X(aero, airfoil_table) X(aero, airfoil_fit_min_deg)                         \
+  X(aero, airfoil_fit_max_deg)                                                                           \
   X(flight, mu) X(flight, CW) X(flight, trim) X(flight, shaft_angle_deg) X(flight, density)              \
   X(flight, speed_of_sound) X(flight, gravity)                                                           \
   X(inflow, model)                                                                                       \
