@@ -3,7 +3,7 @@
 # A module may use the modules listed before it and kernels/.
 set(RS_ENGINE_MODULES config structure aero actuators inflow hub trim control dynamics case)
 set(RS_DEPS_config tomlplusplus::tomlplusplus)
-set(RS_DEPS_structure Eigen3::Eigen)
+set(RS_DEPS_structure rs_config Eigen3::Eigen)
 set(RS_DEPS_aero rs_config rs_kernels Eigen3::Eigen)
 set(RS_DEPS_actuators rs_config rs_kernels Eigen3::Eigen)
 set(RS_DEPS_inflow rs_config rs_kernels TBB::tbb Eigen3::Eigen)

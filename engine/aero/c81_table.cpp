@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <stdexcept>
 
 #include "engine/aero/pchip.hpp"
 #include "engine/config/config_error.hpp"
@@ -30,13 +31,15 @@ std::string trim(const std::string& s) {
   return s.substr(b, s.find_last_not_of(" \t") - b + 1);
 }
 
+// A decimal number (strtod would also take hexadecimal, which no table means); underflow reads as the
+// tiny value, overflow is refused.
 bool number(const std::string& text, double& v) {
   const std::string t = trim(text);
-  if (t.empty()) return false;
+  if (t.empty() || t.find_first_of("xX") != std::string::npos) return false;
   errno = 0;
   char* end = nullptr;
   v = std::strtod(t.c_str(), &end);
-  return *end == '\0' && errno != ERANGE && std::isfinite(v);
+  return *end == '\0' && !(errno == ERANGE && std::abs(v) > 1.0) && std::isfinite(v);
 }
 
 // The lines of the file, numbered from 1, with carriage returns dropped.
@@ -53,7 +56,7 @@ class Lines {
   int next_number() const { return pos_ + 1; }
   bool done() const { return pos_ >= static_cast<int>(lines_.size()); }
   const std::string& take(const std::string& what) {
-    if (done()) fail(src_, pos_, "the file ends where " + what + " should follow");
+    if (done()) fail(src_, std::max(pos_, 1), "the file ends where " + what + " should follow");
     return lines_[pos_++];
   }
 
@@ -118,8 +121,7 @@ C81Coefficient read_coefficient(Lines& lines, int nm, int na, const std::string&
     const auto v =
         read_values(lines.take(name + " Mach numbers"), kField, k, lines, at, name + " Mach numbers");
     for (double m : v) {
-      if (m < 0.0 || m >= 1.0)
-        fail(lines.src(), at, name + " Mach number " + rs::csv_number(m) + " is not in [0, 1)");
+      if (m < 0.0) fail(lines.src(), at, name + " Mach number " + rs::csv_number(m) + " is negative");
       mach.push_back(m);
       mach_line.push_back(at);
     }
@@ -151,12 +153,13 @@ C81Coefficient read_coefficient(Lines& lines, int nm, int na, const std::string&
 
 // The six counts of line 1: I2 fields in columns 31-42, or else the line's last six blank-separated
 // integers (titles shorter than 30 characters in hand-written files).
-std::vector<int> read_counts(const std::string& line, const std::string& src) {
+std::vector<int> read_counts(const std::string& line, const std::string& src, std::string& title) {
   std::vector<int> n(6);
+  title = trim(line.substr(0, std::min<std::size_t>(kTitle, line.size())));
   auto as_int = [](const std::string& t, int& out) {
     const std::string s = trim(t);
-    if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos) return false;
-    out = std::atoi(s.c_str());
+    if (s.empty() || s.size() > 4 || s.find_first_not_of("0123456789") != std::string::npos) return false;
+    out = std::stoi(s);
     return true;
   };
   bool fixed = line.size() >= kTitle + 12 && trim(line.substr(kTitle + 12)).empty();
@@ -167,6 +170,11 @@ std::vector<int> read_counts(const std::string& line, const std::string& src) {
     for (std::string t; is >> t;) tok.push_back(t);
     bool ok = tok.size() >= 6;
     for (int k = 0; ok && k < 6; ++k) ok = as_int(tok[tok.size() - 6 + k], n[k]);
+    if (ok) {  // the title is what precedes the six counts
+      std::string t;
+      for (std::size_t k = 0; k + 6 < tok.size(); ++k) t += (k ? " " : "") + tok[k];
+      title = t;
+    }
     if (!ok)
       fail(src, 1,
            "the first line must be the title (30 characters) and six counts NML NAL NMD NAD NMM NAM "
@@ -189,6 +197,9 @@ C81Coefficient::C81Coefficient(std::vector<double> mach, std::vector<double> alp
                                std::vector<double> values)
     : mach_(std::move(mach)), alpha_(std::move(alpha_deg)), val_(std::move(values)), dalpha_(val_.size()) {
   const int nm = static_cast<int>(mach_.size()), na = static_cast<int>(alpha_.size());
+  if (nm < 1 || na < 2 || val_.size() != mach_.size() * alpha_.size())
+    throw std::invalid_argument(
+        "C81Coefficient: needs at least 1 Mach number, 2 angles and a value at each pair");
   for (int im = 0; im < nm; ++im)
     for (int ia = 0; ia < na; ++ia)
       dalpha_[static_cast<std::size_t>(ia) * nm + im] = pchip::slope(
@@ -240,8 +251,7 @@ C81Table C81Table::parse(std::istream& in, const std::string& src) {
   Lines lines(in, src);
   C81Table t;
   const std::string& head = lines.take("the title line");
-  const auto n = read_counts(head, src);
-  t.title = trim(head.substr(0, std::min<std::size_t>(kTitle, head.size())));
+  const auto n = read_counts(head, src, t.title);
   t.cl = read_coefficient(lines, n[0], n[1], "lift (C_l) table");
   t.cd = read_coefficient(lines, n[2], n[3], "drag (C_d) table");
   t.cm = read_coefficient(lines, n[4], n[5], "moment (C_m) table");

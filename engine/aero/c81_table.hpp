@@ -10,13 +10,15 @@
 //                 (7X,9F7.0)   continued on further lines
 // Fixed width lets numbers touch ("  -4.00-0.3200"). A line whose fixed-width fields do not all
 // read as numbers is read as whitespace-separated instead (hand-written files), and must then hold
-// exactly the values its place calls for. Alpha and Mach must increase strictly. Blank lines after the
-// moment table are allowed, anything else there is an error (a wrong count would otherwise go unseen).
-// Errors are rs::ConfigError "FILE:LINE: what".
+// exactly the values its place calls for. Alpha and Mach must increase strictly (alpha within +-180 deg, Mach
+// >= 0). Blank lines after the moment table are allowed, anything else there is an error (a wrong count would
+// otherwise go unseen). Errors are rs::ConfigError "FILE:LINE: what".
 //
-// Interpolation: PCHIP (engine/aero/pchip.hpp) along alpha in each Mach column, then along Mach, so
-// a value is C1 in both (the section's right-hand side stays smooth for the integrator; bilinear
-// interpolation kinks at every node). Outside a grid the value is held at its edge.
+// Interpolation: PCHIP (engine/aero/pchip.hpp) along alpha in each Mach column, then along Mach:
+// continuous, and C1 along each grid line (between Mach numbers the Mach-direction slopes are
+// Fritsch-Carlson slopes of the columns, whose limiter may switch with alpha); bilinear interpolation
+// would kink at every node. Outside a grid the value is held at its edge (Mach numbers from 0 up,
+// 1 and above included: the rotor's sections stay below 0.95).
 #include <istream>
 #include <string>
 #include <vector>

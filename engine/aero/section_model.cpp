@@ -76,8 +76,10 @@ StaticParts static_parts(const SectionParams& p, double mach, double alpha) {
   return {p.airfoil->cl0(mach), p.airfoil->cm0(mach), p.airfoil->drag_polar(mach)(alpha)};
 }
 
-StallDeficit deficit(const SectionParams& p, double mach, double alpha_l, double alpha_md) {
-  return p.airfoil ? p.airfoil->deficit(mach, alpha_l, alpha_md)
+// c: the station's RFA coefficients, whose steady lift slope C0(0, 0) is the airfoil table's linear part.
+StallDeficit deficit(const SectionParams& p, const RfaCoeffs& c, double mach, double alpha_l,
+                     double alpha_md) {
+  return p.airfoil ? p.airfoil->deficit(mach, c.C0(0, 0), alpha_l, alpha_md)
                    : stall_deficit(p.onera, mach, alpha_l, alpha_md);
 }
 
@@ -168,7 +170,7 @@ void section_derivatives(const SectionParams& p, const double* x, const SectionI
         s.gain[(2 * k + 1) * kBlock + i] = c.E[m](j, 1);
       }
       if (p.stall) {
-        const StallDeficit d = deficit(p, u.mach[st], x[(o + 6) * n + st], x[(o + 7) * n + st]);
+        const StallDeficit d = deficit(p, c, u.mach[st], x[(o + 6) * n + st], x[(o + 7) * n + st]);
         const OneraCoeffs oc = onera_coeffs(p.onera, d.dcl);
         s.dc[i] = d.dcl;
         s.dc[kBlock + i] = d.dcm;
@@ -252,7 +254,7 @@ void section_initial_state(const SectionParams& p, const SectionInputs& u, doubl
       x[k * n + i] = c.E[m].row(p.lag_row[k]).dot(hd) / (ub * c.gamma[m]);
     }
     if (!p.stall) continue;
-    const StallDeficit d = deficit(p, u.mach[i], u.alpha[i], u.alpha[i]);
+    const StallDeficit d = deficit(p, c, u.mach[i], u.alpha[i], u.alpha[i]);
     const OneraCoeffs oc = onera_coeffs(p.onera, d.dcl);
     const double dc[3] = {d.dcl, d.dcm, d.dcd};
     for (int j = 0; j < 3; ++j) {

@@ -91,9 +91,9 @@ StaticAirfoil::StaticAirfoil(C81Table table, double lo, double hi, const std::st
   cm0_ = pchip::Curve(cm.mach(), m0);
 }
 
-StallDeficit StaticAirfoil::deficit(double mach, double alpha_l, double alpha_md) const {
+StallDeficit StaticAirfoil::deficit(double mach, double slope, double alpha_l, double alpha_md) const {
   StallDeficit d;
-  d.dcl = lift_slope(mach) * alpha_l + cl0(mach) - table_.cl(alpha_l / kRad, mach);
+  d.dcl = slope * alpha_l + cl0(mach) - table_.cl(alpha_l / kRad, mach);
   d.dcm = cm0(mach) - table_.cm(alpha_md / kRad, mach);
   d.dcd = drag_polar(mach)(alpha_md) - table_.cd(alpha_md / kRad, mach);
   return d;

@@ -10,8 +10,8 @@
 // and interpolated in Mach by PCHIP between the tables' Mach numbers (held beyond them).
 //
 // Deficits (Petot's definition, seed 4.18-4.22: dC = linear - static, the ONERA forcing):
-//   dC_l = C_l,lin(alpha_l) - C_l(alpha_l, M),  dC_m = C_m0 - C_m(alpha_md, M),
-//   dC_d = C_d,lin(alpha_md) - C_d(alpha_md, M)
+//   dC_l = a_RFA alpha_l + C_l0 - C_l(alpha_l, M)  (a_RFA = a(M) unless aero.rfa_table gives its own),  dC_m
+//   = C_m0 - C_m(alpha_md, M), dC_d = C_d,lin(alpha_md) - C_d(alpha_md, M)
 // at the stall-delayed angles. They are not zero below stall: where the table bends away from its
 // linear part the deficit follows it, so a settled section reproduces the table at every angle
 // (tests/unit/aero_airfoil_table.cpp). The seed's closed forms (4.24-4.26) start at alpha_cr instead.
@@ -43,7 +43,10 @@ class StaticAirfoil {
   // static stall angle, for diagnostics (the deficits need no onset angle).
   double stall_angle_deg(double mach) const { return stall_(mach); }
 
-  StallDeficit deficit(double mach, double alpha_lift_rad, double alpha_md_rad) const;
+  // lift_slope: the attached model's steady lift slope at this station (per rad): lift_slope(mach) for a
+  // generated RFA set, whose slope is scaled to it, a user RFA table's own C0 otherwise, so that the
+  // settled section reproduces the table with either.
+  StallDeficit deficit(double mach, double lift_slope, double alpha_lift_rad, double alpha_md_rad) const;
 
  private:
   C81Table table_;

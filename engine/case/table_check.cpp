@@ -7,6 +7,7 @@
 #include "engine/config/config_error.hpp"
 #include "engine/config/input_file.hpp"
 #include "engine/config/table_files.hpp"
+#include "engine/structure/stiffness_distribution.hpp"
 
 namespace rs {
 
@@ -18,6 +19,8 @@ void check_table_files(const CaseConfig& cfg, const std::function<std::string(st
       } else if (f.key == "aero.airfoil_table") {
         (void)aero::StaticAirfoil(aero::C81Table::load(f.path), cfg.aero.airfoil_fit_min_deg,
                                   cfg.aero.airfoil_fit_max_deg, f.path);
+      } else if (f.key == "blade.stiffness_table") {
+        (void)structure::StiffnessDistribution::load(f.path, cfg.rotor.root_offset);
       } else if (f.key == "actuator.afc_table") {
         (void)actuators::AfcSchedule::load(f.path);
       } else if (f.key == "actuator.microflap_table") {

@@ -44,6 +44,9 @@ struct BladeConfig {
   int lag_modes = 2;                 // S
   int torsion_modes = 2;             // S
   int gauss_points = 24;             // structural quadrature points over the span
+  // Optional CSV of the relative spanwise EI_flap, EI_lag, GJ (engine/structure/stiffness_distribution.hpp);
+  // empty: a uniform blade.
+  std::string stiffness_table;
 };
 
 struct AeroConfig {

@@ -123,7 +123,7 @@ void CoupledRhs::evaluate(double psi, const double* y, double* ydot, RootLoads* 
     // Bending curvatures in the principal axes of the pitched section.
     const double ct = std::cos(theta1), stt = std::sin(theta1);
     const double kf = w2 * ct - v2 * stt, kl = v2 * ct + w2 * stt;
-    const double EIf = m_.flap_stiffness, EIl = m_.lag_stiffness, GJ = m_.torsion_stiffness;
+    const double EIf = m_.flap_stiffness_at[i], EIl = m_.lag_stiffness_at[i], GJ = m_.torsion_stiffness_at[i];
     const double wt = st.weight[i];
     for (int j = 0; j < nw; ++j) {
       double cq = 0.0;  // (Cw q)_j: -d u / d q_wj

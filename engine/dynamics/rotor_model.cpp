@@ -94,6 +94,14 @@ RotorModel make_rotor_model(const CaseConfig& cfg, actuators::TableCache* tables
 
   const structure::Quadrature qs = structure::gauss_legendre(cfg.blade.gauss_points, 0.0, m.length);
   tabulate(m.modes, qs.x, qs.w, m.structure);
+  for (double x : qs.x) {
+    m.flap_stiffness_at.push_back(m.flap_stiffness *
+                                  structure::relative_stiffness(in, structure::Direction::flap, x));
+    m.lag_stiffness_at.push_back(m.lag_stiffness *
+                                 structure::relative_stiffness(in, structure::Direction::lag, x));
+    m.torsion_stiffness_at.push_back(m.torsion_stiffness *
+                                     structure::relative_stiffness(in, structure::Direction::torsion, x));
+  }
   // Aerodynamic stations are Gauss points over [cutout, tip] so the airload projection on the modes
   // is a Gauss quadrature of its own (no airloads inboard of the cutout, seed Fig. 3.1).
   const double x_cut = cfg.aero.root_cutout - m.e;

@@ -41,6 +41,9 @@ struct RotorModel {
   double propeller_sq = 0.0;           // k_m2^2 - k_m1^2 (thin section: k_m^2)
   double mass_per_length = 0.0;        // m0, kg/m
   double flap_stiffness = 0.0, lag_stiffness = 0.0, torsion_stiffness = 0.0;  // / (m0 Omega^2 R^4)
+  // EI_flap, EI_lag, GJ at the structural quadrature points (the span means above times
+  // blade.stiffness_table's shape; constant for a uniform blade).
+  std::vector<double> flap_stiffness_at, lag_stiffness_at, torsion_stiffness_at;
   double min_section_speed = 0.02;  // U = sqrt(U_T^2 + this^2) in the section model (/ Omega R)
   double min_section_mach = 0.05;   // smooth floor on the Mach number given to the section model
   structure::BladeModes modes;

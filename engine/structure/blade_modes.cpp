@@ -58,12 +58,13 @@ Ritz ritz_matrices(const BladeModeInput& in, Direction d, const CantileverBasis&
         basis.bending(j, x, f[j], d1[j], d2[j]);
     }
     r.mass.noalias() += w * f * f.transpose();
+    const double ws = in.distribution ? w * relative_stiffness(in, d, x) : w;
     if (d == Direction::torsion) {
-      r.stiff.noalias() += (w / in.km_sq) * d1 * d1.transpose();
+      r.stiff.noalias() += (ws / in.km_sq) * d1 * d1.transpose();
     } else {
       // Centrifugal tension at unit rotor speed: T = int_x^L (e + xi) dxi.
       const double T = e * (L - x) + 0.5 * (L * L - x * x);
-      r.stiff.noalias() += w * d2 * d2.transpose();
+      r.stiff.noalias() += ws * d2 * d2.transpose();
       r.rot.noalias() += (w * T) * d1 * d1.transpose();
     }
   }
@@ -150,6 +151,10 @@ ModeSet compute_modes(const BladeModeInput& in, Direction d, int count) {
   return ModeSet(d, std::move(basis), std::move(shapes), std::move(freqs));
 }
 
+double relative_stiffness(const BladeModeInput& in, Direction d, double x) {
+  return in.distribution ? in.distribution->at(d, in.root_offset + x) : 1.0;
+}
+
 BladeModes compute_blade_modes(const BladeModeInput& in) {
   return {compute_modes(in, Direction::flap, in.flap_modes),
           compute_modes(in, Direction::lag, in.lag_modes),
@@ -228,6 +233,9 @@ BladeModeInput blade_mode_input(const rs::CaseConfig& cfg) {
   in.flap_modes = cfg.blade.flap_modes;
   in.lag_modes = cfg.blade.lag_modes;
   in.torsion_modes = cfg.blade.torsion_modes;
+  if (!cfg.blade.stiffness_table.empty())
+    in.distribution = std::make_shared<const StiffnessDistribution>(
+        StiffnessDistribution::load(cfg.blade.stiffness_table, cfg.rotor.root_offset));
   in.flap_stiffness = cfg.blade.flap_stiffness
                           ? *cfg.blade.flap_stiffness
                           : stiffness_for_frequency(in, Direction::flap, cfg.blade.flap_frequency);

@@ -8,10 +8,12 @@
 //   torsion int GJ phi'^2 + Om^2 (km2^2 - km1^2) phi^2 against int km^2 phi^2  (propeller moment)
 // with T(x) = Om^2 int_x^L (e + xi) dxi and Om = omega_ratio = Omega / Omega_nom.
 #include <Eigen/Dense>
+#include <memory>
 #include <vector>
 
 #include "engine/config/case_config.hpp"
 #include "engine/structure/cantilever_basis.hpp"
+#include "engine/structure/stiffness_distribution.hpp"
 
 namespace rs::structure {
 
@@ -59,6 +61,9 @@ struct BladeModeInput {
   int ritz_functions = 9;
   int flap_modes = 3, lag_modes = 2, torsion_modes = 2;
   int quadrature_panels = 0;  // 16-point Gauss-Legendre panels over the span; 0: max(4, ritz_functions)
+  // Spanwise shape of EI_flap, EI_lag, GJ (mean 1 over the blade; the stiffnesses above are then the
+  // span means); null: uniform.
+  std::shared_ptr<const StiffnessDistribution> distribution;
 };
 
 struct BladeModes {
@@ -67,6 +72,10 @@ struct BladeModes {
 };
 
 BladeModes compute_blade_modes(const BladeModeInput&);
+
+// The relative stiffness of direction d at span coordinate x (from the root offset): 1 for a uniform
+// blade.
+double relative_stiffness(const BladeModeInput& in, Direction d, double x);
 
 // Modes of one direction only; `count` modes from in.ritz_functions basis functions.
 ModeSet compute_modes(const BladeModeInput& in, Direction d, int count);

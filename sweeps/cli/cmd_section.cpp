@@ -17,6 +17,8 @@ namespace {
 struct SectionOptions {
   std::string motion = "pitch", model = "leishman_nguyen", table, airfoil;
   double mean_deg = 0.0, amp_deg = NAN, k = NAN, mach = NAN, length = 20.0;
+  double fit_min_deg = rs::AeroConfig{}.airfoil_fit_min_deg,
+         fit_max_deg = rs::AeroConfig{}.airfoil_fit_max_deg;
   int cycles = 3;
   bool json = false, no_stall = false, quasi_steady = false;
 };
@@ -58,6 +60,10 @@ void run(const SectionOptions& o) {
   }
   cfg.rfa_table = o.table;
   cfg.airfoil_table = o.airfoil;
+  cfg.airfoil_fit_min_deg = o.fit_min_deg;
+  cfg.airfoil_fit_max_deg = o.fit_max_deg;
+  if (!(o.fit_min_deg < o.fit_max_deg))
+    throw Exit(2, "section: --airfoil-fit-min-deg must be below --airfoil-fit-max-deg");
   cfg.dynamic_stall = !o.no_stall;
   // The standalone section keeps every indicial lag as a state (the rotor case folds the fast
   // non-circulatory ones into apparent mass; --quasi-steady-noncirculatory does the same here).
@@ -106,6 +112,12 @@ void register_section_command(CLI::App& app) {
   sub->add_option(
       "--airfoil-table", opt->airfoil,
       "C81 table of static C_l, C_d, C_m (docs/airfoil_table.md): lift slope, polar and stall from it");
+  sub->add_option("--airfoil-fit-min-deg", opt->fit_min_deg,
+                  "lower end of the alpha window of the table's linear part (aero.airfoil_fit_min_deg)")
+      ->capture_default_str();
+  sub->add_option("--airfoil-fit-max-deg", opt->fit_max_deg,
+                  "upper end of that window (aero.airfoil_fit_max_deg)")
+      ->capture_default_str();
   sub->add_flag("--no-stall", opt->no_stall, "switch the ONERA dynamic-stall model off");
   sub->add_flag("--quasi-steady-noncirculatory", opt->quasi_steady,
                 "fold the fast non-circulatory lags into apparent mass, as the rotor case does");

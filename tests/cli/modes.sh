@@ -62,6 +62,34 @@ assert abs(s["lag"][0] - 0.73) < 1e-8 and s["root_offset"] == 0.05
 assert abs(f["flap"][0] - 1.15) < 1e-8
 PY
 
+# The stiffness estimate of data/bo105_stiffness_estimate.csv places the second and third flap modes
+# where the sourced Bo-105 data have them (USAAMRDL TR-75-50, Y-71 blade: 2.78 and 5.007/rev; README
+# "Sourced Bo-105 data") within 2 %, and keeps the lag modes (0.732, 4.518/rev) within 1.5 %.
+"$BIN" modes --json --set blade.stiffness_table="$SRC/data/bo105_stiffness_estimate.csv" >"$TMP/st.json" ||
+  fail "modes with the stiffness estimate"
+python3 - "$TMP/st.json" <<'PY' || fail "stiffness estimate against the sourced frequencies"
+import json, sys
+d = json.load(open(sys.argv[1]))
+for got, want in ((d["flap"][0], 1.125), (d["flap"][1], 2.78), (d["flap"][2], 5.007)):
+    assert abs(got / want - 1) < 0.02, (got, want)
+for got, want in ((d["lag"][0], 0.732), (d["lag"][1], 4.518)):
+    assert abs(got / want - 1) < 0.015, (got, want)
+PY
+# And data/bo105_stiffness_measured_estimate.csv with the measured first lag frequency: NASA TM-103867's
+# 1.12, 2.78, 5.02 and 0.66, 4.33/rev, within 2 %.
+"$BIN" modes --json --set blade.stiffness_table="$SRC/data/bo105_stiffness_measured_estimate.csv" \
+  --set blade.lag_frequency=0.66 >"$TMP/stm.json" || fail "modes with the measured-frequency estimate"
+python3 - "$TMP/stm.json" <<'PY' || fail "measured-frequency estimate against TM-103867"
+import json, sys
+d = json.load(open(sys.argv[1]))
+for got, want in zip(d["flap"] + d["lag"], (1.12, 2.78, 5.02, 0.66, 4.33)):
+    assert abs(got / want - 1) < 0.02, (got, want)
+PY
+printf 'r_over_R,flap,lag,torsion\n0.1,1,1,1\n1,1,1,1\n' >"$TMP/short.csv"
+"$BIN" modes --json --set blade.stiffness_table="$TMP/short.csv" >"$TMP/out" 2>"$TMP/err"
+[ $? -eq 2 ] || fail "a stiffness table not covering the blade: not exit 2"
+grep -q "short.csv:2: column 'r_over_R': the stations must cover the blade" "$TMP/err" || fail "message: $(cat "$TMP/err")"
+
 # Unreachable target: exit 2 with a message naming the direction, nothing on stdout.
 "$BIN" modes --set blade.lag_frequency=0.01 --json >"$TMP/out" 2>"$TMP/err"
 rc=$?

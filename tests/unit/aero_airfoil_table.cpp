@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "engine/aero/c81_table.hpp"
+#include "engine/aero/indicial_rfa.hpp"
+#include "engine/aero/rfa_table.hpp"
 #include "engine/aero/section_model.hpp"
 #include "engine/aero/static_airfoil.hpp"
 #include "engine/config/config_error.hpp"
@@ -150,9 +152,14 @@ TEST(C81Table, BadFilesNameTheLine) {
   EXPECT_NE(error_of(with(3, "  -10.0 0.1 0.2"))
                 .find("t.c81:4: lift (C_l) table angles of attack must increase strictly: -10 follows -10"),
             std::string::npos);
-  EXPECT_NE(error_of(with(1, "        0.0    1.2"))
-                .find("t.c81:2: lift (C_l) table Mach number 1.2 is not in [0, 1)"),
+  EXPECT_NE(
+      error_of(with(1, "        0.0   -0.2")).find("t.c81:2: lift (C_l) table Mach number -0.2 is negative"),
+      std::string::npos);
+  EXPECT_EQ(error_of(with(1, "        0.0    1.0")), "");  // published tables often end at M = 1
+  EXPECT_NE(error_of(with(2, "  -10.0 0x1p0 0.2")).find("t.c81:3:"), std::string::npos);  // no hexadecimal
+  EXPECT_NE(error_of("").find("t.c81:1: the file ends where the title line should follow"),
             std::string::npos);
+  EXPECT_EQ(parse("T 2 3 2 3 2 3\n" + good.substr(good.find('\n') + 1)).title, "T");
   EXPECT_NE(error_of(with(2, "  -10.0 0.1")).find("t.c81:3: lift (C_l) table row 1 of 3: expected 3 numbers"),
             std::string::npos);
   auto cut = lines;
@@ -208,13 +215,13 @@ TEST(StaticAirfoil, FitRecoversTheClosedFormLinearPart) {
     // First maximum of C_l above the zero-lift angle: the break at 14 (1 - M^2) deg, to the 1-deg nodes.
     EXPECT_NEAR(af.stall_angle_deg(M), 14.0 * (1.0 - M * M), 1.0) << M;
     // Inside the window the deficits vanish (the table is its linear part there).
-    const auto d = af.deficit(M, 2.0 * kRad, 2.0 * kRad);
+    const auto d = af.deficit(M, af.lift_slope(M), 2.0 * kRad, 2.0 * kRad);
     EXPECT_NEAR(d.dcl, 0.0, 1e-11);
     EXPECT_NEAR(d.dcm, 0.0, 1e-12);
     EXPECT_NEAR(d.dcd, 0.0, 1e-11);
   }
   // Past the break: lift below its line, drag above its polar, moment nose down (ONERA's signs).
-  const auto d = af.deficit(0.3, 16.0 * kRad, 16.0 * kRad);
+  const auto d = af.deficit(0.3, af.lift_slope(0.3), 16.0 * kRad, 16.0 * kRad);
   EXPECT_GT(d.dcl, 0.1);
   EXPECT_LT(d.dcd, -0.05);
   EXPECT_GT(d.dcm, 0.03);
@@ -265,6 +272,39 @@ TEST(StaticAirfoil, SettledSectionReproducesTheTableAtEveryAngle) {
         EXPECT_NEAR(s.cd, t.cd(deg, M), 1e-12) << deg << " M " << M;
         EXPECT_NEAR(s.cm, t.cm(deg, M), 1e-12) << deg << " M " << M;
       }
+  }
+  // A user RFA table keeps its own slope (here Jones' 2 pi, written as a table): the deficit is taken
+  // against it, so the settled section still reproduces the airfoil table.
+  {
+    const auto rfa = rs::test::scratch_path("jones_rfa.csv");
+    std::ofstream os(rfa);
+    os.precision(17);
+    os << rs::aero::RfaTable::header(2) << '\n';
+    const auto c = rs::aero::jones_coeffs();
+    for (double M : {0.0, 0.9})
+      for (double al : {-30.0, 30.0}) {
+        os << M << ',' << al;
+        for (int n = 0; n < c.n_lags; ++n) os << ',' << c.gamma[n];
+        auto blk = [&](const rs::aero::Gain& g) {
+          for (int j = 0; j < 3; ++j)
+            for (int k = 0; k < 2; ++k) os << ',' << g(j, k);
+        };
+        blk(c.C0);
+        blk(c.C1);
+        for (int n = 0; n < c.n_lags; ++n) blk(c.E[n]);
+        os << '\n';
+      }
+    os.close();
+    rs::AeroConfig cfg;
+    cfg.airfoil_table = path.string();
+    cfg.rfa_table = rfa.string();
+    const auto p = rs::aero::make_section_params(cfg, 1.0, 1);
+    for (double deg : {-8.0, 2.0, 9.0, 17.5}) {
+      const Settled s = settle(p, deg * kRad, 0.4);
+      EXPECT_NEAR(s.cl, t.cl(deg, 0.4), 1e-12) << deg;
+      EXPECT_NEAR(s.cd, t.cd(deg, 0.4), 1e-12) << deg;
+      EXPECT_NEAR(s.cm, t.cm(deg, 0.4), 1e-12) << deg;
+    }
   }
   // Without dynamic stall the section is the table's linear part.
   rs::AeroConfig cfg;

@@ -3,11 +3,14 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <stdexcept>
 
+#include "engine/config/config_error.hpp"
 #include "engine/structure/blade_modes.hpp"
 #include "engine/structure/cantilever_basis.hpp"
+#include "engine/structure/stiffness_distribution.hpp"
 
 using namespace rs::structure;
 
@@ -23,8 +26,10 @@ BladeModeInput uniform(double e, double EI, double r) {
 }
 
 // Independent check: cubic-Hermite beam finite elements (piecewise cubic, no cantilever functions),
-// same energy  int EI w''^2 + Om^2 T w'^2  against  int w^2, clamped at x = 0. Returns omega^2.
-Eigen::VectorXd hermite_fem(double e, double EI, double r, int elements) {
+// same energy  int EI(x) w''^2 + Om^2 T w'^2 - lag Om^2 w^2  against  int w^2, clamped at x = 0 (x from
+// the root offset). Returns omega^2.
+Eigen::VectorXd hermite_fem(double e, const std::function<double(double)>& EI, double r, int elements,
+                            bool lag = false) {
   const double L = 1 - e, h = L / elements;
   const int n = 2 * (elements + 1);
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n), M = Eigen::MatrixXd::Zero(n, n);
@@ -41,7 +46,8 @@ Eigen::VectorXd hermite_fem(double e, double EI, double r, int elements) {
       const double T = r * r * (e * (L - x) + 0.5 * (L * L - x * x));
       for (int a = 0; a < 4; ++a)
         for (int b = 0; b < 4; ++b) {
-          K(2 * el + a, 2 * el + b) += w * (EI * N2[a] * N2[b] + T * N1[a] * N1[b]);
+          K(2 * el + a, 2 * el + b) +=
+              w * (EI(x) * N2[a] * N2[b] + T * N1[a] * N1[b] - (lag ? r * r : 0.0) * N[a] * N[b]);
           M(2 * el + a, 2 * el + b) += w * N[a] * N[b];
         }
     }
@@ -49,6 +55,10 @@ Eigen::VectorXd hermite_fem(double e, double EI, double r, int elements) {
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K.bottomRightCorner(n - 2, n - 2),
                                                                M.bottomRightCorner(n - 2, n - 2));
   return es.eigenvalues();
+}
+Eigen::VectorXd hermite_fem(double e, double EI, double r, int elements) {
+  return hermite_fem(
+      e, [EI](double) { return EI; }, r, elements);
 }
 
 }  // namespace
@@ -340,4 +350,67 @@ TEST(BladeModes, NormalisedOrthogonalClampedTipPositive) {
       EXPECT_GT(f, 0);
     }
   }
+}
+
+// A spanwise stiffness distribution (blade.stiffness_table): the Ritz frequencies against the finite
+// elements above with the same EI(x), a stiff root (10x over the inner 0.2 R, the shape of
+// data/bo105_stiffness_estimate.csv) in flap and in lag.
+TEST(StiffnessDistribution, RitzMatchesFiniteElementsWithTheSameStiffness) {
+  const std::string csv = "r_over_R,flap,lag,torsion\n0.0,10,10,1\n0.2,10,10,1\n0.22,1,1,1\n1.0,1,1,1\n";
+  const double e = 0.0;
+  const auto d = std::make_shared<const StiffnessDistribution>(StiffnessDistribution::parse(csv, "t.csv", e));
+  // The shape is scaled to a mean of 1 over the blade: (0.2 * 10 + 0.02 * 5.5 + 0.78) = 2.89.
+  EXPECT_NEAR(d->at(Direction::flap, 0.1), 10.0 / 2.89, 1e-12);
+  EXPECT_NEAR(d->at(Direction::flap, 0.5), 1.0 / 2.89, 1e-12);
+  EXPECT_NEAR(d->at(Direction::torsion, 0.5), 1.0, 1e-12);
+  BladeModeInput in = uniform(e, 0.004, 1.0);
+  in.distribution = d;
+  in.ritz_functions = 16;
+  in.flap_modes = in.lag_modes = 3;
+  const BladeModes m = compute_blade_modes(in);
+  auto EI = [&](double x) { return 0.004 * d->at(Direction::flap, e + x); };
+  const Eigen::VectorXd flap = hermite_fem(e, EI, 1.0, 100), lag = hermite_fem(e, EI, 1.0, 100, true);
+  for (int j = 0; j < 3; ++j) {
+    // Ritz converges from above; 16 smooth functions on a stiffness that changes 10x over 0.02 R.
+    EXPECT_NEAR(m.flap.frequency(j), std::sqrt(flap[j]), 5e-3 * std::sqrt(flap[j])) << j;
+    EXPECT_GE(m.flap.frequency(j), std::sqrt(flap[j]) * (1 - 1e-9)) << j;
+    EXPECT_NEAR(m.lag.frequency(j), std::sqrt(lag[j]), 5e-3 * std::sqrt(lag[j])) << j;
+  }
+}
+
+TEST(StiffnessDistribution, AUniformTableIsTheUniformBlade) {
+  BladeModeInput in = uniform(0.05, 0.01, 1.0);
+  const BladeModes a = compute_blade_modes(in);
+  in.distribution = std::make_shared<const StiffnessDistribution>(
+      StiffnessDistribution::parse("r_over_R,flap,lag,torsion\n0,3,3,3\n1,3,3,3\n", "t.csv", 0.05));
+  const BladeModes b = compute_blade_modes(in);
+  for (int j = 0; j < 3; ++j)
+    EXPECT_NEAR(a.flap.frequency(j), b.flap.frequency(j), 1e-12 * a.flap.frequency(j));
+  for (int j = 0; j < 2; ++j) EXPECT_NEAR(a.lag.frequency(j), b.lag.frequency(j), 1e-12 * a.lag.frequency(j));
+  for (int j = 0; j < 2; ++j)
+    EXPECT_NEAR(a.torsion.frequency(j), b.torsion.frequency(j), 1e-12 * a.torsion.frequency(j));
+}
+
+TEST(StiffnessDistribution, BadTablesNameTheLine) {
+  auto error_of = [](const std::string& text, double e = 0.0) {
+    try {
+      StiffnessDistribution::parse(text, "t.csv", e);
+    } catch (const rs::ConfigError& x) {
+      return std::string(x.what());
+    }
+    return std::string();
+  };
+  const std::string h = "r_over_R,flap,lag,torsion\n";
+  EXPECT_NE(error_of(h + "0,1,1,1\n0.5,1,1,1\n0.5,1,1,1\n1,1,1,1\n")
+                .find("t.csv:4: column 'r_over_R': must increase strictly"),
+            std::string::npos);
+  EXPECT_NE(error_of(h + "0,1,0,1\n1,1,1,1\n").find("t.csv:2: column 'lag': stiffness must be > 0"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(h + "0.1,1,1,1\n1,1,1,1\n", 0.05).find("must cover the blade from rotor.root_offset = 0.05"),
+      std::string::npos);
+  EXPECT_NE(error_of(h + "0,1,1,1\n0.9,1,1,1\n").find("to the tip 1"), std::string::npos);
+  EXPECT_NE(error_of(h + "0,1,1,1\n").find("at least 2 stations"), std::string::npos);
+  EXPECT_NE(error_of("r_over_R,flap,lag\n0,1,1\n1,1,1\n").find("column 'torsion': missing from the header"),
+            std::string::npos);
 }
