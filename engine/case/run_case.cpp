@@ -17,6 +17,8 @@ namespace rs {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
+// A trim that stops within this many tolerances is tried once more with tighter responses.
+constexpr double kNoiseRetry = 10.0;
 // How much looser than solver.trim_tol and solver.periodic_tol the trims and periodic responses between
 // free-wake relaxations may be (run_case).
 constexpr double kWakeTrimLooseness = 10.0;
@@ -93,12 +95,20 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
   // the geometry's change: at most kWakeTrimLooseness x solver.trim_tol and solver.periodic_tol, then
   // those (1 without a wake, and once the geometry has converged).
   double wake_looseness = inflow->has_geometry() ? kWakeTrimLooseness : 1.0;
+  // Set to 0.1 for a second trim after the first stopped near its tolerance (below).
+  double noise_tightening = 1.0;
   struct TimeLimit {};
   const double limit = cfg.solver.max_case_seconds;
   auto periodic = [&](const trimeq::TrimVector& tv) {
     if (limit > 0.0 &&
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > limit)
       throw TimeLimit{};
+    // A Newton step can tilt the shaft past the vertical, where the flight state has no meaning: that
+    // is a bad step for the line search to shorten, not a bad input (the inflow update would refuse it).
+    if (!(std::abs(tv[4]) < 0.5 * std::numbers::pi)) {
+      failure = "a trim step tilted the shaft to alpha_R = " + std::to_string(tv[4] / kDeg) + " deg";
+      return false;
+    }
     y = y_best;
     // Far from trim the periodic response need not be tight: hold it to a twentieth of the best
     // residual so far (never looser than 1e-3, never tighter than solver.periodic_tol). The
@@ -107,7 +117,7 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
     // follows the geometry's change before: at mu = 0.30 that moves the 4/rev loads by < 0.1 % and
     // saves 22 % of the revolutions. A tenth of the floor (what the wake with scrambled stations
     // needed) changed the 4/rev loads at mu = 0.2 and 0.3 by < 0.1 % and cost 12-15 % more revolutions.
-    const double floor = po.tolerance * wake_looseness;
+    const double floor = po.tolerance * wake_looseness * noise_tightening;
     po_trim.tolerance = std::clamp(0.05 * best_norm, floor, std::max(po.tolerance, 1e-3));
     last = solver.solve(controls_from(tv, mu), y, po_trim);
     res.revolutions += last.revolutions;
@@ -233,6 +243,23 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
         trim_counts[0] += tr.iterations;
         trim_counts[1] += tr.jacobian_evaluations;
         trim_counts[2] += tr.residual_evaluations;
+        // A trim that stops within a few tolerances of its goal, its line search finding no decrease,
+        // is usually stopped by the noise of its residuals: they come from periodic responses converged
+        // to solver.periodic_tol, of the size of solver.trim_tol. Once, from where it stopped, trim
+        // again with responses ten times tighter. Cases that converge the first time are untouched.
+        if (!tr.converged && noise_tightening == 1.0 && tr.residual_norm < kNoiseRetry * tk.tol &&
+            tr.q.allFinite() && tr.jacobian.rows() == prob.n && tr.jacobian.allFinite()) {
+          noise_tightening = 0.1;
+          evaluated.clear();
+          const Eigen::MatrixXd J_first = tr.jacobian;
+          const std::string first = tr.message;
+          tr = trim::solve_trim(prob, tr.q, tk, &J_first);
+          trim_counts[0] += tr.iterations;
+          trim_counts[1] += tr.jacobian_evaluations;
+          trim_counts[2] += tr.residual_evaluations;
+          if (!tr.converged)
+            tr.message += " (and before, with the responses at solver.periodic_tol: " + first + ")";
+        }
         chord_norm = INFINITY;
       }
       if (!inflow->has_geometry() || !tr.converged) break;

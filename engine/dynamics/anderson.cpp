@@ -3,6 +3,9 @@
 #include <cmath>
 
 namespace rs::dynamics {
+namespace {
+constexpr double kBlockScaleFloor = 1e-3;
+}  // namespace
 
 void AndersonMixer::mix(const std::vector<double>& y, std::vector<double>& g) {
   const int n = static_cast<int>(y.size());
@@ -14,8 +17,14 @@ void AndersonMixer::mix(const std::vector<double>& y, std::vector<double>& g) {
       for (int i = b; i < e; ++i) s += g[i] * g[i];
       s = std::sqrt(s / std::max(1, e - b));
       // A block that is (nearly) zero, e.g. the stall states in attached flow, must not get a huge
-      // weight that lets round-off drive the fit.
-      s = std::max(s, 1e-6);
+      // weight that lets round-off, or the first few stalled stations, drive the fit. The states are
+      // nondimensional (velocities by Omega R), so 1e-3 is small against every block that carries the
+      // response. With a floor of 1e-6 the stall states of a lightly stalled blade took the fit: its
+      // residual grew 5x after every mixed step, the history was reset every second revolution, and
+      // 3 of 68 sampled baselines of the estimates' ranges (data/estimate_ranges.toml, mu = 0.30 and the
+      // default mu and free-wake cases) found no periodic state in 40 revolutions; with 1e-3, 1 of 68,
+      // and 8 % fewer revolutions over the converged ones (1e-2 slowed the free-wake cases by 7-20 %).
+      s = std::max(s, kBlockScaleFloor);
       for (int i = b; i < e; ++i) scale_[i] = 1.0 / s;
     }
   }

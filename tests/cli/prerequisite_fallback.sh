@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # ctest label: sweep
 # A case that fails from its shared prerequisite's start trims again from the default guess
-# (docs/sweep-spec.md, "Shared prerequisites"). The point below (a screening sample of the estimates,
-# scripts/estimate_sensitivity.py: precone 3.7 deg, lag 0.76/rev, torsion 3.27/rev, ...) diverges
-# from the base case's trim (alpha_R leaves (-pi/2, pi/2)) and converges from the default guess.
+# (docs/sweep-spec.md, "Shared prerequisites"). The point below (a random sample of the estimates'
+# ranges, data/estimate_ranges.toml: precone 1.13 deg, lag 0.73/rev, damping 0.027, ...) finds no trim
+# from the base case's start (the line search stalls) and converges from the default guess.
 # Reference: `rotorsweep case` of the same configuration, which starts from the default guess: the
 # same bits. The cube says case_start = default_guess and the events file says why.
 # Usage: bash prerequisite_fallback.sh /path/to/rotorsweep /path/to/repo
@@ -13,9 +13,9 @@ cd "$TMP"
 keys=(rotor.precone_deg rotor.root_offset rotor.lock_number blade.flap_frequency blade.lag_frequency
       blade.torsion_frequency blade.radius_of_gyration blade.damping_ratio aero.cm0 aero.onera_e2
       aero.onera_a2 aero.alpha_critical_deg fuselage.drag_coefficient)
-vals=(3.6992472471285076 0.003267073728528569 5.254366859900632 1.1099764081514538 0.7578444406822412
-      3.2703091986644415 0.21342207306847902 0.006134039365467237 -0.01745155163849353
-      -0.8475176255435337 0.1234941707797961 14.474933328194169 0.005732341959742535)
+vals=(1.1332047780695835 0.015379788137169692 5.571913302174332 1.0987417132014055
+      0.7349780096303987 3.250027201249123 0.24164453820751097 0.026606159353007117
+      0.019864814222520597 -1.845049963682188 0.11972015901709432 15.912126791625424 0.007036671708672301)
 base=(2.5 0.0 5.5 1.12 0.73 3.17 0.25 0.01 0.0 -2.86 0.2 15.0 0.01)
 (IFS=,; echo "${keys[*]}"; echo "${base[*]}"; echo "${vals[*]}") >points.csv
 printf '[sweep]\nstudy = "baseline"\noutput = "fb.h5"\n[base]\nflight.mu = 0.3\n[sampling]\nmethod = "list"\nfile = "points.csv"\n' >fb.toml

@@ -111,12 +111,12 @@ PY
 
 # interrupt SIGNAL SPEC CUBE AT DONE: runs SPEC into CUBE on one thread and sends SIGNAL once the
 # journal has AT lines (its header and AT - 1 commits); a run that was done first (DONE lines) is
-# tried again from scratch, at most five times (a cheap case takes ~0.15 s on a fast machine, and the
-# last commits can come ~80 ms apart). The journal is read with bash builtins every 5 ms. Sets st to
+# tried again from scratch, at most ten times (a cheap case takes 0.04-0.11 s on a fast machine, and
+# the last commits can come ~40 ms apart; under a parallel ctest five tries were once not enough). The journal is read with bash builtins every 5 ms. Sets st to
 # the run's exit status; fails when every try finished first.
 interrupt() {
   local attempt pid lines
-  for attempt in 1 2 3 4 5; do
+  for attempt in 1 2 3 4 5 6 7 8 9 10; do
     rm -f "$3" "$3".*
     "$BIN" run "$2" --threads 1 -o "$3" >/dev/null 2>&1 &
     pid=$!
@@ -133,7 +133,7 @@ interrupt() {
     mapfile -t lines <"$3.journal"
     [ ${#lines[@]} -lt "$5" ] && return 0
   done
-  fail "$3: the run finished before $1 could stop it (5 tries)"
+  fail "$3: the run finished before $1 could stop it (10 tries)"
 }
 
 # Kill -9 in the middle, resume, compare with the uninterrupted run.
