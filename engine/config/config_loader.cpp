@@ -445,25 +445,23 @@ std::vector<std::string> config_warnings(const CaseConfig& c) {
     w.push_back("flight.shaft_angle_deg = " + format_double(c.flight.shaft_angle_deg) +
                 " is unused: propulsive trim solves for the shaft angle");
   }
+  const auto unused_aero = [&](std::string_view key, double v, double dv, std::string_view why) {
+    if (v != dv)
+      w.push_back("aero." + std::string(key) + " = " + format_double(v) + " is unused: " + std::string(why));
+  };
   if (!c.aero.airfoil_table.empty()) {
-    const auto unused = [&](std::string_view key, double v, double dv) {
-      if (v != dv)
-        w.push_back("aero." + std::string(key) + " = " + format_double(v) +
-                    " is unused: aero.airfoil_table is set");
-    };
-    unused("cd0", c.aero.cd0, d.aero.cd0);
-    unused("cd1", c.aero.cd1, d.aero.cd1);
-    unused("cd2", c.aero.cd2, d.aero.cd2);
-    unused("cm0", c.aero.cm0, d.aero.cm0);
-    unused("alpha_critical_deg", c.aero.alpha_critical_deg, d.aero.alpha_critical_deg);
+    for (const auto& [key, v, dv] :
+         {std::tuple{"cd0", c.aero.cd0, d.aero.cd0},
+          {"cd1", c.aero.cd1, d.aero.cd1},
+          {"cd2", c.aero.cd2, d.aero.cd2},
+          {"cm0", c.aero.cm0, d.aero.cm0},
+          {"alpha_critical_deg", c.aero.alpha_critical_deg, d.aero.alpha_critical_deg}})
+      unused_aero(key, v, dv, "aero.airfoil_table is set");
   } else {
-    const auto unused = [&](std::string_view key, double v, double dv) {
-      if (v != dv)
-        w.push_back("aero." + std::string(key) + " = " + format_double(v) +
-                    " is unused: aero.airfoil_table is empty");
-    };
-    unused("airfoil_fit_min_deg", c.aero.airfoil_fit_min_deg, d.aero.airfoil_fit_min_deg);
-    unused("airfoil_fit_max_deg", c.aero.airfoil_fit_max_deg, d.aero.airfoil_fit_max_deg);
+    unused_aero("airfoil_fit_min_deg", c.aero.airfoil_fit_min_deg, d.aero.airfoil_fit_min_deg,
+                "aero.airfoil_table is empty");
+    unused_aero("airfoil_fit_max_deg", c.aero.airfoil_fit_max_deg, d.aero.airfoil_fit_max_deg,
+                "aero.airfoil_table is empty");
   }
   if (!c.aero.rfa_table.empty() && c.aero.indicial != d.aero.indicial) {
     w.push_back("aero.indicial = \"" + std::string(to_string(c.aero.indicial)) +

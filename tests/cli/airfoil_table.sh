@@ -11,13 +11,8 @@
 #     the default fit window [-2, 2] deg, inside the closed forms' linear range (alpha_cr = 15 (1 - M^2)
 #     deg, 2.9 deg at M = 0.9) at every Mach number the rotor reaches.
 set -u
-BIN="$1"
-SRC=$(cd "${2:-.}" && pwd)
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "${2:-.}/tests/support/cli_test.sh"
 cd "$TMP"
-PY=/usr/bin/python3
 
 $PY "$SRC/scripts/make_c81_table.py" cf.c81 || fail "make_c81_table.py"
 $PY "$SRC/scripts/make_c81_table.py" cfp.c81 --precise || fail "make_c81_table.py --precise"

@@ -19,6 +19,7 @@
 #include "engine/aero/section_model.hpp"
 #include "engine/aero/static_airfoil.hpp"
 #include "engine/config/config_error.hpp"
+#include "tests/support/rfa_table_row.hpp"
 #include "tests/support/scratch_path.hpp"
 
 namespace {
@@ -278,22 +279,9 @@ TEST(StaticAirfoil, SettledSectionReproducesTheTableAtEveryAngle) {
   {
     const auto rfa = rs::test::scratch_path("jones_rfa.csv");
     std::ofstream os(rfa);
-    os.precision(17);
     os << rs::aero::RfaTable::header(2) << '\n';
-    const auto c = rs::aero::jones_coeffs();
     for (double M : {0.0, 0.9})
-      for (double al : {-30.0, 30.0}) {
-        os << M << ',' << al;
-        for (int n = 0; n < c.n_lags; ++n) os << ',' << c.gamma[n];
-        auto blk = [&](const rs::aero::Gain& g) {
-          for (int j = 0; j < 3; ++j)
-            for (int k = 0; k < 2; ++k) os << ',' << g(j, k);
-        };
-        blk(c.C0);
-        blk(c.C1);
-        for (int n = 0; n < c.n_lags; ++n) blk(c.E[n]);
-        os << '\n';
-      }
+      for (double al : {-30.0, 30.0}) rs::test::write_rfa_row(os, M, al, rs::aero::jones_coeffs());
     os.close();
     rs::AeroConfig cfg;
     cfg.airfoil_table = path.string();

@@ -13,23 +13,14 @@
 #include "engine/aero/rfa_table.hpp"
 #include "engine/aero/section_model.hpp"
 #include "engine/config/config_error.hpp"
+#include "tests/support/rfa_table_row.hpp"
 #include "tests/support/scratch_path.hpp"
 
 namespace {
 using rs::aero::RfaCoeffs;
 
 void row(std::ostream& os, double M, double a, const RfaCoeffs& c) {
-  os.precision(17);
-  os << M << ',' << a;
-  for (int n = 0; n < c.n_lags; ++n) os << ',' << c.gamma[n];
-  auto blk = [&](const rs::aero::Gain& g) {
-    for (int j = 0; j < 3; ++j)
-      for (int k = 0; k < 2; ++k) os << ',' << g(j, k);
-  };
-  blk(c.C0);
-  blk(c.C1);
-  for (int n = 0; n < c.n_lags; ++n) blk(c.E[n]);
-  os << '\n';
+  rs::test::write_rfa_row(os, M, a, c);
 }
 
 void expect_near(const RfaCoeffs& a, const RfaCoeffs& b, double rel) {
