@@ -1,5 +1,6 @@
 #include "engine/dynamics/anderson.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rs::dynamics {
@@ -32,8 +33,15 @@ void AndersonMixer::mix(const std::vector<double>& y, std::vector<double>& g) {
   Eigen::Map<Eigen::VectorXd> gm(g.data(), n);
   Eigen::VectorXd f = (gm - ym).cwiseProduct(scale_);
   const double norm = f.norm();
-  // A residual that grew a lot means the history no longer describes the map: start again.
-  if (!f_.empty() && norm > 2.0 * best_norm_) reset();
+  // A residual that grew a lot means the history no longer describes the map: start again. "A lot" is
+  // against the best so far and the last two residuals: a map with a slowly decaying oscillation (a
+  // multiplier near -1) alternates its residual by 3x from one revolution to the next, and against the
+  // best alone that reset the history every second revolution, so the mixing never learned the mode
+  // (the roll column of a trim's finite-difference Jacobian; 10 of 144 screening baselines failed so).
+  double ref = best_norm_;
+  const std::size_t k = f_.size();
+  if (k >= 2) ref = std::max({best_norm_, f_[k - 1].norm(), f_[k - 2].norm()});
+  if (k > 0 && norm > 2.0 * ref) reset();
   if (f_.empty() || norm < best_norm_) best_norm_ = norm;
   last_norm_ = norm;
   f_.push_back(f);
