@@ -217,20 +217,58 @@ double C81Coefficient::column_at(int im, int ia, double a) const {
   return pchip::hermite(alpha_[ia], alpha_[ia + 1], val_[k0], val_[k1], dalpha_[k0], dalpha_[k1], a);
 }
 
+double C81Coefficient::column_at(int im, int ia, const pchip::Basis& b) const {
+  const std::size_t nm = mach_.size();
+  const std::size_t k0 = static_cast<std::size_t>(ia) * nm + im, k1 = k0 + nm;
+  return b(val_[k0], val_[k1], dalpha_[k0], dalpha_[k1]);
+}
+
 double C81Coefficient::column(int im, double alpha_deg) const {
   const double a = std::clamp(alpha_deg, alpha_.front(), alpha_.back());
   return column_at(im, alpha_interval(a), a);
 }
 
-double C81Coefficient::operator()(double alpha_deg, double mach) const {
+C81Coefficient::Where C81Coefficient::locate(double alpha_deg, double mach) const {
+  Where w;
+  const double a = std::clamp(alpha_deg, alpha_.front(), alpha_.back());
+  w.ia = alpha_interval(a);
+  w.alpha_basis = pchip::Basis(alpha_[w.ia], alpha_[w.ia + 1], a);
+  const int nm = static_cast<int>(mach_.size());
+  if (nm == 1 || !(mach > mach_.front())) {
+    w.im = 0;
+  } else if (mach >= mach_.back()) {
+    w.im = nm - 1;
+  } else {
+    w.im = static_cast<int>(std::upper_bound(mach_.begin(), mach_.end(), mach) - mach_.begin()) - 1;
+    w.between = true;
+    w.mach_basis = pchip::Basis(mach_[w.im], mach_[w.im + 1], mach);
+  }
+  return w;
+}
+
+// Along Mach, the Fritsch-Carlson slopes at im and im + 1 of the columns' values at this alpha; they
+// use the columns im - 1 .. im + 2, the window starting or ending at the grid's ends where the global
+// end conditions apply.
+double C81Coefficient::operator()(const Where& w) const {
+  if (!w.between) return column_at(w.im, w.ia, w.alpha_basis);
+  const int nm = static_cast<int>(mach_.size()), im = w.im;
+  const int lo = std::max(0, im - 1), hi = std::min(nm - 1, im + 2);
+  double y[4];
+  for (int j = lo; j <= hi; ++j) y[j - lo] = column_at(j, w.ia, w.alpha_basis);
+  const int n = hi - lo + 1;
+  const auto x = [&](int i) { return mach_[lo + i]; };
+  const auto yv = [&](int i) { return y[i]; };
+  const double d0 = pchip::slope(n, im - lo, x, yv), d1 = pchip::slope(n, im + 1 - lo, x, yv);
+  return w.mach_basis(y[im - lo], y[im + 1 - lo], d0, d1);
+}
+
+double C81Coefficient::reference(double alpha_deg, double mach) const {
   const int nm = static_cast<int>(mach_.size());
   const double a = std::clamp(alpha_deg, alpha_.front(), alpha_.back());
   const int ia = alpha_interval(a);
   if (nm == 1 || !(mach > mach_.front())) return column_at(0, ia, a);
   if (mach >= mach_.back()) return column_at(nm - 1, ia, a);
   const int im = static_cast<int>(std::upper_bound(mach_.begin(), mach_.end(), mach) - mach_.begin()) - 1;
-  // The columns the Mach-direction slopes at im and im + 1 use (im - 1 .. im + 2); the window starts
-  // or ends at the grid's ends where the global end conditions apply.
   const int lo = std::max(0, im - 1), hi = std::min(nm - 1, im + 2);
   double y[4];
   for (int j = lo; j <= hi; ++j) y[j - lo] = column_at(j, ia, a);

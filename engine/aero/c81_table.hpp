@@ -23,10 +23,23 @@
 #include <string>
 #include <vector>
 
+#include "engine/aero/pchip.hpp"
+
 namespace rs::aero {
 
 class C81Coefficient {
  public:
+  // Where (alpha, Mach) falls in the grid: the alpha interval and its Hermite basis, the Mach
+  // interval and its basis (or a held edge column). Coefficients on the same grid share one
+  // (same_grid), so a caller that looks up several at the same point locates it once.
+  struct Where {
+    int ia = 0;
+    pchip::Basis alpha_basis;
+    int im = 0;  // the Mach interval; column im alone where mach_basis is not used
+    bool between = false;
+    pchip::Basis mach_basis;
+  };
+
   C81Coefficient() = default;
   // values[ia * mach.size() + im]; alpha_deg and mach strictly increasing, at least 2 alphas.
   C81Coefficient(std::vector<double> mach, std::vector<double> alpha_deg, std::vector<double> values);
@@ -34,14 +47,21 @@ class C81Coefficient {
   const std::vector<double>& mach() const { return mach_; }
   const std::vector<double>& alpha_deg() const { return alpha_; }
   double node(int ia, int im) const { return val_[static_cast<std::size_t>(ia) * mach_.size() + im]; }
+  bool same_grid(const C81Coefficient& o) const { return mach_ == o.mach_ && alpha_ == o.alpha_; }
 
-  double operator()(double alpha_deg, double mach) const;
+  Where locate(double alpha_deg, double mach) const;
+  double operator()(const Where& w) const;
+  double operator()(double alpha_deg, double mach) const { return (*this)(locate(alpha_deg, mach)); }
+  // The same interpolant with one Hermite evaluation (its own basis) per column: the plain
+  // reference the located lookup is tested against (equal bit for bit) and timed against.
+  double reference(double alpha_deg, double mach) const;
   // The value along alpha at Mach node im (no Mach interpolation).
   double column(int im, double alpha_deg) const;
 
  private:
   int alpha_interval(double alpha_deg) const;  // alpha_deg inside the grid
   double column_at(int im, int ia, double alpha_deg) const;
+  double column_at(int im, int ia, const pchip::Basis& b) const;
   std::vector<double> mach_, alpha_, val_, dalpha_;  // dalpha_: PCHIP slopes along alpha, val_'s layout
 };
 

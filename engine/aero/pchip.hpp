@@ -37,13 +37,28 @@ double slope(int n, int k, X x, Y y) {
   return (w1 + w2) / (w1 / d0 + w2 / d1);
 }
 
+// The cubic Hermite basis on [x0, x1] at x, the slope weights scaled by the interval: one basis
+// serves every curve on the same grid interval (value = w0 y0 + w1 d0 + w2 y1 + w3 d1).
+struct Basis {
+  double w0 = 1.0, w1 = 0.0, w2 = 0.0, w3 = 0.0;
+  Basis() = default;
+  Basis(double x0, double x1, double x) {
+    const double hh = x1 - x0;
+    const double t = (x - x0) / hh;
+    const double t2 = t * t, t3 = t2 * t;
+    w0 = 2 * t3 - 3 * t2 + 1;
+    w1 = (t3 - 2 * t2 + t) * hh;
+    w2 = -2 * t3 + 3 * t2;
+    w3 = (t3 - t2) * hh;
+  }
+  double operator()(double y0, double y1, double d0, double d1) const {
+    return w0 * y0 + w1 * d0 + w2 * y1 + w3 * d1;
+  }
+};
+
 // Cubic Hermite on [x0, x1] with values y0, y1 and slopes d0, d1.
 inline double hermite(double x0, double x1, double y0, double y1, double d0, double d1, double x) {
-  const double hh = x1 - x0;
-  const double t = (x - x0) / hh;
-  const double t2 = t * t, t3 = t2 * t;
-  return (2 * t3 - 3 * t2 + 1) * y0 + (t3 - 2 * t2 + t) * hh * d0 + (-2 * t3 + 3 * t2) * y1 +
-         (t3 - t2) * hh * d1;
+  return Basis(x0, x1, x)(y0, y1, d0, d1);
 }
 
 // A curve y(x) through nodes, PCHIP between them and held at the end values outside (C1 inside).
@@ -66,6 +81,50 @@ class Curve {
 
  private:
   std::vector<double> x_, y_, d_;
+};
+
+// Several curves through the same nodes x, PCHIP between them and held at the end values outside
+// (each equal, bit for bit, to a Curve of its own): the interval and the Hermite basis are found once
+// for all of them.
+class CurveSet {
+ public:
+  // Where x falls: the interval k and its basis, or a held end value (k < 0: the first node, k >= n:
+  // the last).
+  struct Where {
+    int k = -1;
+    Basis basis;
+  };
+  CurveSet() = default;
+  CurveSet(std::vector<double> x, const std::vector<std::vector<double>>& ys)
+      : x_(std::move(x)), n_(static_cast<int>(x_.size())) {
+    for (const auto& y : ys) {
+      y_.push_back(y);
+      std::vector<double> d(x_.size());
+      for (int k = 0; k < n_; ++k)
+        d[k] = slope(
+            n_, k, [&](int i) { return x_[i]; }, [&](int i) { return y[i]; });
+      d_.push_back(std::move(d));
+    }
+  }
+  const std::vector<double>& x() const { return x_; }
+  Where locate(double x) const {
+    if (n_ == 1 || !(x > x_.front())) return {-1, {}};
+    if (x >= x_.back()) return {n_, {}};
+    const int k = static_cast<int>(std::upper_bound(x_.begin(), x_.end(), x) - x_.begin()) - 1;
+    return {k, Basis(x_[k], x_[k + 1], x)};
+  }
+  double operator()(int curve, const Where& w) const {
+    const std::vector<double>& y = y_[curve];
+    if (w.k < 0) return y.front();
+    if (w.k >= n_) return y.back();
+    const std::vector<double>& d = d_[curve];
+    return w.basis(y[w.k], y[w.k + 1], d[w.k], d[w.k + 1]);
+  }
+
+ private:
+  std::vector<double> x_;
+  int n_ = 0;
+  std::vector<std::vector<double>> y_, d_;
 };
 
 }  // namespace rs::aero::pchip

@@ -71,16 +71,18 @@ double profile_drag(const SectionParams& p, double alpha) {
 struct StaticParts {
   double cl0, cm0, cd;
 };
-StaticParts static_parts(const SectionParams& p, double mach, double alpha) {
+StaticParts static_parts(const SectionParams& p, const StaticLinear* lin, double mach, double alpha) {
   if (!p.airfoil) return {0.0, p.cm0, profile_drag(p, alpha)};
-  return {p.airfoil->cl0(mach), p.airfoil->cm0(mach), p.airfoil->drag_polar(mach)(alpha)};
+  const StaticLinear l = lin ? *lin : p.airfoil->linear(mach);
+  return {l.cl0, l.cm0, l.polar(alpha)};
 }
 
 // c: the station's RFA coefficients, whose steady lift slope C0(0, 0) is the airfoil table's linear part.
-StallDeficit deficit(const SectionParams& p, const RfaCoeffs& c, double mach, double alpha_l,
-                     double alpha_md) {
-  return p.airfoil ? p.airfoil->deficit(mach, c.C0(0, 0), alpha_l, alpha_md)
-                   : stall_deficit(p.onera, mach, alpha_l, alpha_md);
+StallDeficit deficit(const SectionParams& p, const RfaCoeffs& c, const StaticLinear* lin, double mach,
+                     double alpha_l, double alpha_md) {
+  if (!p.airfoil) return stall_deficit(p.onera, mach, alpha_l, alpha_md);
+  return lin ? p.airfoil->deficit(mach, c.C0(0, 0), alpha_l, alpha_md, *lin)
+             : p.airfoil->deficit(mach, c.C0(0, 0), alpha_l, alpha_md);
 }
 
 }  // namespace
@@ -127,18 +129,26 @@ int state_size(const SectionParams& p) {
   return states_per_station(p) * p.n_stations;
 }
 
-int rfa_coefficients(const SectionParams& p, double mach, double alpha, RfaCoeffs& out) {
+int rfa_coefficients(const SectionParams& p, double mach, double alpha, RfaCoeffs& out,
+                     StaticLinear* linear) {
   switch (p.source) {
     case RfaSource::jones:
       out = jones_coeffs();
       break;
-    case RfaSource::table:
-      return p.table->evaluate(mach, alpha * kDeg, out);
+    case RfaSource::table: {
+      const int clamped = p.table->evaluate(mach, alpha * kDeg, out);
+      if (p.airfoil && linear) *linear = p.airfoil->linear(mach);
+      return clamped;
+    }
     case RfaSource::leishman_nguyen:
       leishman_nguyen_coeffs(mach, p.quasi_steady_noncirculatory, out);
       break;
   }
-  if (p.airfoil) scale_circulatory_lift(out, p.airfoil->lift_slope(mach) / out.C0(0, 0));
+  if (p.airfoil) {
+    const StaticLinear l = p.airfoil->linear(mach);
+    scale_circulatory_lift(out, l.slope / out.C0(0, 0));
+    if (linear) *linear = l;
+  }
   return 0;
 }
 
@@ -170,7 +180,8 @@ void section_derivatives(const SectionParams& p, const double* x, const SectionI
         s.gain[(2 * k + 1) * kBlock + i] = c.E[m](j, 1);
       }
       if (p.stall) {
-        const StallDeficit d = deficit(p, c, u.mach[st], x[(o + 6) * n + st], x[(o + 7) * n + st]);
+        const StallDeficit d = deficit(p, c, u.linear ? u.linear + st : nullptr, u.mach[st],
+                                       x[(o + 6) * n + st], x[(o + 7) * n + st]);
         const OneraCoeffs oc = onera_coeffs(p.onera, d.dcl);
         s.dc[i] = d.dcl;
         s.dc[kBlock + i] = d.dcm;
@@ -220,7 +231,7 @@ void section_outputs(const SectionParams& p, const double* x, const SectionInput
     for (int k = 0; k < p.n_lag_states; ++k) lag(p.lag_row[k]) += x[k * n + i];
     // Seed 4.12 / 4.17.
     const Eigen::Vector3d fa = (c.C0 * h + c.C1 * hd * (b / U) + lag) / U;
-    const StaticParts sp = static_parts(p, u.mach[i], u.alpha[i]);
+    const StaticParts sp = static_parts(p, u.linear ? u.linear + i : nullptr, u.mach[i], u.alpha[i]);
     double cl = fa(0), cm = fa(1) + sp.cm0, cd = fa(2) + sp.cd;
     if (p.airfoil) cl += sp.cl0;
     if (p.stall) {  // seed 4.19-4.22: C_jS = Gamma_j / U
@@ -254,7 +265,7 @@ void section_initial_state(const SectionParams& p, const SectionInputs& u, doubl
       x[k * n + i] = c.E[m].row(p.lag_row[k]).dot(hd) / (ub * c.gamma[m]);
     }
     if (!p.stall) continue;
-    const StallDeficit d = deficit(p, c, u.mach[i], u.alpha[i], u.alpha[i]);
+    const StallDeficit d = deficit(p, c, nullptr, u.mach[i], u.alpha[i], u.alpha[i]);
     const OneraCoeffs oc = onera_coeffs(p.onera, d.dcl);
     const double dc[3] = {d.dcl, d.dcm, d.dcd};
     for (int j = 0; j < 3; ++j) {

@@ -59,6 +59,9 @@ struct SectionInputs {
   // that evaluates outputs and derivatives at the same inputs computes them once (table clamps are
   // then not counted by section_outputs).
   const RfaCoeffs* coeffs = nullptr;
+  // Optional, with an airfoil table: each station's linear part at its Mach number, from
+  // rfa_coefficients() too (looked up once instead of on every pass).
+  const StaticLinear* linear = nullptr;
 };
 
 struct SectionOutputs {
@@ -72,8 +75,10 @@ struct SectionOutputs {
   long* rfa_clamps = nullptr;  // when set, incremented by table look-ups clamped to the grid
 };
 
-// RFA coefficients of one station at (mach, alpha rad); returns table clamps (0 otherwise).
-int rfa_coefficients(const SectionParams& p, double mach, double alpha, RfaCoeffs& out);
+// RFA coefficients of one station at (mach, alpha rad); returns table clamps (0 otherwise). With an
+// airfoil table and `linear`, also its linear part at this Mach number (for SectionInputs::linear).
+int rfa_coefficients(const SectionParams& p, double mach, double alpha, RfaCoeffs& out,
+                     StaticLinear* linear = nullptr);
 // Largest lag rate (1/semichord) of the attached and separated states at this Mach number:
 // an explicit integrator in reduced time needs a step well below 1 / this.
 double max_rate(const SectionParams& p, double mach, double alpha);

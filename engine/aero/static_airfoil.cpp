@@ -62,8 +62,7 @@ StaticAirfoil::StaticAirfoil(C81Table table, double lo, double hi, const std::st
     while (k < na - 1 && cl.node(k + 1, im) > cl.node(k, im)) ++k;
     stall.push_back(cl.alpha_deg()[k]);
   }
-  slope_ = pchip::Curve(cl.mach(), slope);
-  cl0_ = pchip::Curve(cl.mach(), cl0);
+  lift_ = pchip::CurveSet(cl.mach(), {slope, cl0});
   stall_ = pchip::Curve(cl.mach(), stall);
 
   const auto& cd = table_.cd;
@@ -76,9 +75,7 @@ StaticAirfoil::StaticAirfoil(C81Table table, double lo, double hi, const std::st
     c1.push_back(p(1));
     c2.push_back(p(2));
   }
-  cd0_ = pchip::Curve(cd.mach(), c0);
-  cd1_ = pchip::Curve(cd.mach(), c1);
-  cd2_ = pchip::Curve(cd.mach(), c2);
+  drag_ = pchip::CurveSet(cd.mach(), {c0, c1, c2});
 
   const auto& cm = table_.cm;
   std::vector<double> m0;
@@ -88,14 +85,26 @@ StaticAirfoil::StaticAirfoil(C81Table table, double lo, double hi, const std::st
     if (p.size() == 0) too_few(src, "moment table", cm.mach()[im], nodes, 1, lo, hi);
     m0.push_back(p(0));
   }
-  cm0_ = pchip::Curve(cm.mach(), m0);
+  moment_ = pchip::CurveSet(cm.mach(), {m0});
+  drag_on_lift_grid_ = cd.mach() == cl.mach();
+  moment_on_lift_grid_ = cm.mach() == cl.mach();
+  drag_on_moment_grid_ = cd.same_grid(cm);
 }
 
-StallDeficit StaticAirfoil::deficit(double mach, double slope, double alpha_l, double alpha_md) const {
+StaticLinear StaticAirfoil::linear(double mach) const {
+  const pchip::CurveSet::Where wl = lift_.locate(mach);
+  const pchip::CurveSet::Where wd = drag_on_lift_grid_ ? wl : drag_.locate(mach);
+  const pchip::CurveSet::Where wm = moment_on_lift_grid_ ? wl : moment_.locate(mach);
+  return {lift_(0, wl), lift_(1, wl), moment_(0, wm), {drag_(0, wd), drag_(1, wd), drag_(2, wd)}};
+}
+
+StallDeficit StaticAirfoil::deficit(double mach, double slope, double alpha_l, double alpha_md,
+                                    const StaticLinear& lin) const {
   StallDeficit d;
-  d.dcl = slope * alpha_l + cl0(mach) - table_.cl(alpha_l / kRad, mach);
-  d.dcm = cm0(mach) - table_.cm(alpha_md / kRad, mach);
-  d.dcd = drag_polar(mach)(alpha_md) - table_.cd(alpha_md / kRad, mach);
+  d.dcl = slope * alpha_l + lin.cl0 - table_.cl(alpha_l / kRad, mach);
+  const C81Coefficient::Where wm = table_.cm.locate(alpha_md / kRad, mach);
+  d.dcm = lin.cm0 - table_.cm(wm);
+  d.dcd = lin.polar(alpha_md) - (drag_on_moment_grid_ ? table_.cd(wm) : table_.cd(alpha_md / kRad, mach));
   return d;
 }
 

@@ -28,6 +28,13 @@ struct DragPolar {
   double operator()(double alpha) const { return cd0 + cd1 * alpha + cd2 * alpha * alpha; }
 };
 
+// The Mach-dependent linear part at one Mach number, looked up once per station and right-hand side
+// (SectionInputs::linear).
+struct StaticLinear {
+  double slope = 0.0, cl0 = 0.0, cm0 = 0.0;  // slope per rad
+  DragPolar polar;
+};
+
 class StaticAirfoil {
  public:
   // Throws rs::ConfigError naming `source` when a table has too few nodes in the window (2 for lift,
@@ -35,22 +42,30 @@ class StaticAirfoil {
   StaticAirfoil(C81Table table, double fit_min_deg, double fit_max_deg, const std::string& source);
 
   const C81Table& table() const { return table_; }
-  double lift_slope(double mach) const { return slope_(mach); }  // per rad
-  double cl0(double mach) const { return cl0_(mach); }
-  double cm0(double mach) const { return cm0_(mach); }
-  DragPolar drag_polar(double mach) const { return {cd0_(mach), cd1_(mach), cd2_(mach)}; }
+  // The whole linear part at once (the Mach interval found once per table grid).
+  StaticLinear linear(double mach) const;
+  double lift_slope(double mach) const { return linear(mach).slope; }  // per rad
+  double cl0(double mach) const { return linear(mach).cl0; }
+  double cm0(double mach) const { return linear(mach).cm0; }
+  DragPolar drag_polar(double mach) const { return linear(mach).polar; }
   // Angle of the first maximum of C_l above the zero-lift angle, node by node, PCHIP in Mach: the
   // static stall angle, for diagnostics (the deficits need no onset angle).
   double stall_angle_deg(double mach) const { return stall_(mach); }
 
   // lift_slope: the attached model's steady lift slope at this station (per rad): lift_slope(mach) for a
   // generated RFA set, whose slope is scaled to it, a user RFA table's own C0 otherwise, so that the
-  // settled section reproduces the table with either.
-  StallDeficit deficit(double mach, double lift_slope, double alpha_lift_rad, double alpha_md_rad) const;
+  // settled section reproduces the table with either. lin: linear(mach).
+  StallDeficit deficit(double mach, double lift_slope, double alpha_lift_rad, double alpha_md_rad,
+                       const StaticLinear& lin) const;
+  StallDeficit deficit(double mach, double lift_slope, double alpha_lift_rad, double alpha_md_rad) const {
+    return deficit(mach, lift_slope, alpha_lift_rad, alpha_md_rad, linear(mach));
+  }
 
  private:
   C81Table table_;
-  pchip::Curve slope_, cl0_, cm0_, cd0_, cd1_, cd2_, stall_;
+  pchip::CurveSet lift_, drag_, moment_;  // {slope, C_l0}, {cd0, cd1, cd2}, {C_m0} on each table's Mach grid
+  bool drag_on_lift_grid_ = false, moment_on_lift_grid_ = false, drag_on_moment_grid_ = false;
+  pchip::Curve stall_;
 };
 
 }  // namespace rs::aero

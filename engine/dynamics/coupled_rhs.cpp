@@ -38,6 +38,7 @@ CoupledRhs::CoupledRhs(const RotorModel& model, const inflow::InflowModel& inflo
   point_loads_.assign(7 * static_cast<std::size_t>(m_.structure.n), 0.0);
   station_position_.assign(3 * static_cast<std::size_t>(na), 0.0);
   coeffs_.resize(na);
+  linear_.resize(na);
   actuator_ = actuators::ActuatorEvaluator(m_.afc, m_.microflap);
   cq_.assign(static_cast<std::size_t>(na) * m_.nq, 0.0);
   if (m_.nq > kMaxModal) throw std::invalid_argument("too many modes: at most 24 modal coordinates");
@@ -230,9 +231,13 @@ void CoupledRhs::evaluate(double psi, const double* y, double* ydot, RootLoads* 
       ak[k] = alpha.v * dU - dUP;
     }
   }
-  for (int i = 0; i < na; ++i) aero::rfa_coefficients(m_.section, mach_[i], alpha_[i], coeffs_[i]);
-  aero::SectionInputs in{U_.data(),   mach_.data(), alpha_.data(), W0_.data(),    W1_.data(),
-                         W0f_.data(), W1f_.data(),  rlm_.data(),   coeffs_.data()};
+  for (int i = 0; i < na; ++i)
+    aero::rfa_coefficients(m_.section, mach_[i], alpha_[i], coeffs_[i], &linear_[i]);
+  aero::SectionInputs in{U_.data(),      mach_.data(),
+                         alpha_.data(),  W0_.data(),
+                         W1_.data(),     W0f_.data(),
+                         W1f_.data(),    rlm_.data(),
+                         coeffs_.data(), m_.section.airfoil ? linear_.data() : nullptr};
   aero::SectionOutputs out{cl_.data(),   cm_.data(),   cd_.data(),  dcl0_.data(),
                            dcl1_.data(), dcm0_.data(), dcm1_.data()};
   aero::section_outputs(m_.section, xa, in, out);
@@ -301,8 +306,11 @@ void CoupledRhs::evaluate(double psi, const double* y, double* ydot, RootLoads* 
     W0d_[i] = w0;
     W1d_[i] = w1d;
   }
-  aero::SectionInputs in_full{U_.data(),   mach_.data(), alpha_.data(), W0_.data(),    W1_.data(),
-                              W0d_.data(), W1d_.data(),  rlm_.data(),   coeffs_.data()};
+  aero::SectionInputs in_full{U_.data(),      mach_.data(),
+                              alpha_.data(),  W0_.data(),
+                              W1_.data(),     W0d_.data(),
+                              W1d_.data(),    rlm_.data(),
+                              coeffs_.data(), m_.section.airfoil ? linear_.data() : nullptr};
   if (loads) {
     aero::SectionOutputs out_full{cl_.data(), cm_.data(), cd_.data()};
     aero::section_outputs(m_.section, xa, in_full, out_full);

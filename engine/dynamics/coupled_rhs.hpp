@@ -73,8 +73,9 @@ class CoupledRhs {
   // What the force summation reuses from the loads' pass: per structural point p2 (3), qx and R (3),
   // [point * 7 + ...]; per station R (3), [station * 3 + ...].
   std::vector<double> point_loads_, station_position_;
-  std::vector<aero::RfaCoeffs> coeffs_;  // RFA coefficients per station, computed once per evaluation
-  std::vector<double> r_;                // the stations' radial positions / R
+  std::vector<aero::RfaCoeffs> coeffs_;     // RFA coefficients per station, computed once per evaluation
+  std::vector<aero::StaticLinear> linear_;  // with an airfoil table: its linear part per station, likewise
+  std::vector<double> r_;                   // the stations' radial positions / R
   // The induced velocity at the stations (normal, in-plane x1, y1) and their azimuth rates.
   std::vector<double> lam_i_, lam_i_rate_, ux_i_, ux_i_rate_, uy_i_, uy_i_rate_;
   inflow::InducedVelocity induced_;

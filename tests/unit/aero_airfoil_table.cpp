@@ -4,17 +4,23 @@
 // the tables' own closed forms and values, not the model's output).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <numbers>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "engine/aero/c81_table.hpp"
 #include "engine/aero/indicial_rfa.hpp"
+#include "engine/aero/pchip.hpp"
 #include "engine/aero/rfa_table.hpp"
 #include "engine/aero/section_model.hpp"
 #include "engine/aero/static_airfoil.hpp"
@@ -197,6 +203,47 @@ std::vector<double> fine_alpha() {
   for (double x : {30.0, 90.0, 180.0}) a.push_back(x);
   return a;
 }
+
+// The located lookups (one Hermite basis for every column, shared between coefficients on one grid)
+// against one Hermite evaluation per column, the implementation they replace: equal bit for bit, so
+// no case's result moves.
+TEST(C81Table, LocatedLookupsEqualTheReference) {
+  // Non-bilinear data (PCHIP's limiter engages), Mach numbers on a grid of their own per coefficient.
+  std::vector<double> alpha{-180, -40, -20, -12};
+  for (double a = -10.0; a <= 25.0; a += 0.5) alpha.push_back(a);
+  for (double a : {40.0, 90.0, 180.0}) alpha.push_back(a);
+  const auto wavy = [](double a, double M) {
+    return std::sin(0.11 * a) * (1.0 + M) + 0.3 * std::tanh(0.2 * (a - 14.0 * (1 - M * M))) * M;
+  };
+  const std::vector<double> m_cl{0.0, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8}, m_cd{0.1, 0.5, 0.9}, m_cm{0.4};
+  const C81Table t = parse(c81({m_cl, alpha, wavy}, {m_cd, alpha, wavy}, {m_cm, alpha, wavy}, false));
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> ua(-200.0, 200.0), um(-0.1, 1.1);
+  for (int n = 0; n < 20000; ++n) {
+    const double a = n % 4 == 0 ? alpha[n / 4 % alpha.size()] : ua(rng),
+                 M = n % 8 == 1 ? m_cl[n % 7] : um(rng);
+    for (const rs::aero::C81Coefficient* c : {&t.cl, &t.cd, &t.cm})
+      ASSERT_EQ(std::bit_cast<std::uint64_t>((*c)(a, M)), std::bit_cast<std::uint64_t>(c->reference(a, M)))
+          << "alpha " << a << " M " << M;
+  }
+  EXPECT_FALSE(t.cl.same_grid(t.cd));
+  EXPECT_TRUE(t.cl.same_grid(t.cl));
+}
+
+TEST(Pchip, CurveSetEqualsItsCurves) {
+  const std::vector<double> x{0.0, 0.1, 0.35, 0.4, 0.7, 0.95};
+  const std::vector<std::vector<double>> ys{{1, 2, 2, 3, 1, 0}, {0.1, -0.2, 0.3, 0.3, 0.5, 0.2}};
+  const rs::aero::pchip::CurveSet set(x, ys);
+  const rs::aero::pchip::Curve c0(x, ys[0]), c1(x, ys[1]);
+  for (double v = -0.2; v <= 1.2; v += 0.0137) {
+    const auto w = set.locate(v);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(set(0, w)), std::bit_cast<std::uint64_t>(c0(v))) << v;
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(set(1, w)), std::bit_cast<std::uint64_t>(c1(v))) << v;
+  }
+  const rs::aero::pchip::CurveSet one({0.5}, {{4.0}});
+  EXPECT_EQ(one(0, one.locate(0.9)), 4.0);
+}
+
 C81Table closed_form_table() {
   const auto a = fine_alpha();
   return parse(c81({kMach, a, lift}, {kMach, a, drag}, {kMach, a, moment}, false));
@@ -221,6 +268,16 @@ TEST(StaticAirfoil, FitRecoversTheClosedFormLinearPart) {
     EXPECT_NEAR(d.dcm, 0.0, 1e-12);
     EXPECT_NEAR(d.dcd, 0.0, 1e-11);
   }
+  // The deficits are the linear part minus the table (header), with the located lookups.
+  for (double M : {0.12, 0.33, 0.58})
+    for (double al_deg : {-7.0, 4.0, 13.0, 19.5}) {
+      const double al = al_deg * kRad, am = (al_deg - 1.5) * kRad;
+      const auto d = af.deficit(M, 6.0, al, am);
+      const auto lin = af.linear(M);
+      EXPECT_EQ(d.dcl, 6.0 * al + lin.cl0 - af.table().cl.reference(al / kRad, M));
+      EXPECT_EQ(d.dcm, lin.cm0 - af.table().cm.reference(am / kRad, M));
+      EXPECT_EQ(d.dcd, lin.polar(am) - af.table().cd.reference(am / kRad, M));
+    }
   // Past the break: lift below its line, drag above its polar, moment nose down (ONERA's signs).
   const auto d = af.deficit(0.3, af.lift_slope(0.3), 16.0 * kRad, 16.0 * kRad);
   EXPECT_GT(d.dcl, 0.1);
