@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "engine/dynamics/blade_kinematics.hpp"
+#include "engine/dynamics/response_growth.hpp"
 
 namespace rs::dynamics {
 
@@ -44,6 +45,22 @@ PeriodicResult PeriodicSolver::solve(const Controls& controls, std::vector<doubl
     double f1, f2;
     m_.modes.flap.eval(j, m_.length, tip[j], f1, f2);
   }
+  // Tip values of the lag and torsion modes too: a failed response says how far the blade moved.
+  std::vector<double> vtip(nq, 0.0), ptip(nq, 0.0);
+  for (int j = 0; j < m_.nv; ++j) {
+    double f1, f2;
+    m_.modes.lag.eval(j, m_.length, vtip[m_.nw + j], f1, f2);
+  }
+  for (int j = 0; j < m_.np; ++j) {
+    double f1, f2;
+    m_.modes.torsion.eval(j, m_.length, ptip[m_.nw + m_.nv + j], f1, f2);
+  }
+  ResponseGrowth growth;
+  auto sample_growth = [&] {
+    double w = 0.0, v = 0.0, p = 0.0;
+    for (int j = 0; j < nq; ++j) w += tip[j] * y[j], v += vtip[j] * y[j], p += ptip[j] * y[j];
+    growth.sample(p, w, v);
+  };
   std::vector<double> wtip(n);
   if (map) {
     map->samples = n;
@@ -92,7 +109,9 @@ PeriodicResult PeriodicSolver::solve(const Controls& controls, std::vector<doubl
     cvode_.reinit(0.0, y.data());
     const long s0 = cvode_.steps(), e0 = cvode_.rhs_evaluations();
     bool ok = true;
+    growth.start_revolution();
     for (int k = 0; k < n && ok; ++k) {
+      sample_growth();
       const RootLoads rl = rhs_.root_loads(res.root.psi[k], y.data());
       for (int c = 0; c < 6; ++c) res.root.frame2[c][k] = rl[c];
       double w = 0.0;
@@ -126,14 +145,12 @@ PeriodicResult PeriodicSolver::solve(const Controls& controls, std::vector<doubl
     steps_acc += cvode_.steps() - s0;
     evals_acc += cvode_.rhs_evaluations() - e0;
     res.revolutions = rev + 1;
-    if (!ok) {
-      res.message = cvode_.error();
-      break;
-    }
     bool finite = true;
     for (double v : y) finite = finite && std::isfinite(v);
-    if (!finite) {
-      res.message = "the blade response diverged (non-finite state)";
+    if (finite) sample_growth();
+    if (!ok || !finite) {
+      res.message = !ok ? cvode_.error() : "the blade response diverged (non-finite state)";
+      if (const std::string why = growth.diagnosis(); !why.empty()) res.message += "; " + why;
       break;
     }
     res.hub = hub::sum_blades(res.root, m_.blades);

@@ -1,0 +1,58 @@
+// A failed periodic response says whether the blade's motion grew before it (response_growth.hpp):
+// a motion that grows past its limits by more than the growth factor is reported with its numbers, a
+// bounded one (however large) or a decaying one is not. References: the samples fed in.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "engine/dynamics/response_growth.hpp"
+
+namespace {
+using rs::dynamics::ResponseGrowth;
+constexpr double kDeg = 3.141592653589793 / 180.0;
+
+// rev revolutions of a tip twist amplitude a0 * g^rev (rad), flap and lag at the given constants.
+ResponseGrowth revolutions(int revs, double a0, double g, double flap = 0.01, double lag = 0.005) {
+  ResponseGrowth r;
+  for (int k = 0; k < revs; ++k) {
+    r.start_revolution();
+    for (int s = 0; s < 72; ++s) {
+      const double phase = std::sin(2.0 * 3.141592653589793 * 3.17 * s / 72.0);
+      r.sample(a0 * std::pow(g, k) * phase, flap * phase, lag);
+    }
+  }
+  return r;
+}
+
+TEST(ResponseGrowth, AGrowingTwistIsReportedWithItsSizes) {
+  // 5 deg growing 4x per revolution: 320 deg in the fourth.
+  const std::string d = revolutions(4, 5.0 * kDeg, 4.0).diagnosis();
+  EXPECT_NE(d.find("elastic tip twist grew from"), std::string::npos) << d;
+  EXPECT_NE(d.find("in revolution 4"), std::string::npos) << d;
+  EXPECT_NE(d.find("unstable"), std::string::npos) << d;
+  EXPECT_EQ(d.find("flap"), std::string::npos) << d;  // the flap stayed at 0.01 R
+}
+
+TEST(ResponseGrowth, BoundedOrDecayingMotionIsNotReported) {
+  EXPECT_EQ(revolutions(10, 40.0 * kDeg, 1.0).diagnosis(), "");  // large but steady
+  EXPECT_EQ(revolutions(10, 20.0 * kDeg, 0.7).diagnosis(), "");  // decaying
+  EXPECT_EQ(revolutions(3, 5.0 * kDeg, 2.0).diagnosis(), "");    // grew, but to 20 deg only
+  EXPECT_EQ(revolutions(1, 50.0 * kDeg, 1.0).diagnosis(), "");   // one revolution: nothing to compare
+  EXPECT_EQ(ResponseGrowth().diagnosis(), "");
+}
+
+TEST(ResponseGrowth, FlapAndLagGrowthAreReportedToo) {
+  ResponseGrowth r;
+  for (int k = 0; k < 3; ++k) {
+    r.start_revolution();
+    r.sample(0.0, 0.05 * std::pow(5.0, k), 0.02 * std::pow(5.0, k));
+  }
+  const std::string d = r.diagnosis();
+  EXPECT_NE(d.find("tip flap deflection grew from 0.05 R in revolution 1 to 1.25 R in revolution 3"),
+            std::string::npos)
+      << d;
+  EXPECT_NE(d.find("tip lag deflection grew from 0.02 R"), std::string::npos) << d;
+}
+
+}  // namespace
