@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/dynamics/floquet.hpp"
 #include "engine/dynamics/periodic_response.hpp"
 #include "engine/inflow/free_wake.hpp"
 
@@ -47,6 +48,9 @@ struct CaseResult {
   double wall_time_s = 0.0;
   std::vector<double> frequencies_flap, frequencies_lag, frequencies_torsion;  // /rev
   dynamics::LoadsMap loads_map;                                                // filled on request
+  // Floquet stability of the final periodic response (CaseOptions::stability; states == 0 if not run).
+  dynamics::FloquetResult stability;
+  std::string stability_error;  // why the analysis did not finish (a perturbed revolution failed)
   // Free wake (inflow.model = "free_wake"): its diagnostics at the end of the case, and on request
   // (CaseOptions::wake) the tip-vortex geometry and the induced velocity at the wake steps.
   bool free_wake = false;

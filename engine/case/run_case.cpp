@@ -8,6 +8,7 @@
 
 #include "engine/actuators/afc_summary.hpp"
 #include "engine/case/trim_equations.hpp"
+#include "engine/dynamics/floquet.hpp"
 #include "engine/dynamics/rotor_inflow.hpp"
 #include "engine/inflow/free_wake.hpp"
 #include "engine/inflow/inflow_model.hpp"
@@ -341,6 +342,15 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
     res.reason = "trim did not converge: " + tr.message + (failure.empty() ? "" : " (" + failure + ")");
   else if (!last.converged)
     res.reason = last.message;
+  // Stability about the response just reported, with the inflow as that response left it (frozen).
+  if (opt.stability && last.converged) {
+    try {
+      res.stability = dynamics::floquet_analysis(m, *inflow, controls_from(t, mu), y);
+    } catch (const std::runtime_error& e) {
+      res.stability = {};
+      res.stability_error = e.what();
+    }
+  }
 
   res.trim_deg = t / kDeg;
   res.trim_rad = t;

@@ -30,8 +30,10 @@ struct CaseStart {
 };
 
 struct CaseOptions {
-  bool loads_map = false;          // keep the azimuth x station fields of the final revolution
-  bool wake = false;               // keep the free wake's geometry (CaseResult::wake_snapshot)
+  bool loads_map = false;  // keep the azimuth x station fields of the final revolution
+  bool wake = false;       // keep the free wake's geometry (CaseResult::wake_snapshot)
+  // Floquet stability of the converged response, frozen inflow (CaseResult::stability; seconds more).
+  bool stability = false;
   std::optional<CaseStart> start;  // none: the blade-element momentum guess and the rest state
   // Hold the controls at start->trim_rad (an open-loop study at the baseline's trim, seed §6.3): no
   // trim iterations, one periodic response; CaseResult::trim_residual then says how far the case is

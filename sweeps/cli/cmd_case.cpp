@@ -31,6 +31,7 @@ struct CaseArgs {
   bool json = false;
   std::string loads_map;
   std::string wake, inflow_map;
+  bool stability = false;
 };
 
 constexpr const char* kHarmonicNames[12] = {"Fx4c", "Fx4s", "Fy4c", "Fy4s", "Fz4c", "Fz4s",
@@ -128,6 +129,31 @@ void matrix(JsonWriter& j, std::string_view key, const Eigen::MatrixXd& m) {
     j.end_array();
   }
   j.end_array();
+}
+
+// Floquet stability (--stability; README, "Stability"): one object per blade mode.
+void write_stability_json(JsonWriter& j, const CaseResult& r) {
+  j.begin_object("stability");
+  j.value("method", "Floquet, frozen inflow");
+  if (!r.stability_error.empty()) {
+    j.value("error", r.stability_error);
+    j.end_object();
+    return;
+  }
+  j.value("states", r.stability.states).value("revolutions", r.stability.revolutions);
+  j.value("largest_multiplier", r.stability.largest_multiplier)
+      .value("largest_mode", r.stability.largest_mode);
+  j.begin_array("modes");
+  for (const auto& md : r.stability.modes) {
+    j.begin_object();
+    j.value("mode", md.mode).value("frequency_per_rev", md.frequency).value("damping_ratio", md.damping);
+    j.value("decay_per_rad", md.decay)
+        .value("multiplier", md.multiplier)
+        .value("participation", md.participation);
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
 }
 
 void control_json(JsonWriter& j, const CaseConfig& cfg, const ClosedLoopResult& c) {
@@ -252,6 +278,7 @@ void print_json(const CaseConfig& cfg, const CaseResult& r, const ClosedLoopResu
     j.end_object();
   }
   j.end_object();
+  if (r.stability.states > 0 || !r.stability_error.empty()) write_stability_json(j, r);
   if (r.actuated && cfg.actuator.kind == ActuatorKind::microflap) {
     const bool builtin = cfg.actuator.microflap_table.empty();
     j.begin_object("actuator");
@@ -337,6 +364,16 @@ void print_text(const CaseConfig& cfg, const CaseResult& r) {
         r.wake.tip_gamma_max * cfg.rotor.omega * cfg.rotor.radius * cfg.rotor.radius,
         r.wake.miss_distance * cfg.rotor.radius, r.wake.miss_psi * 180.0 / std::numbers::pi, r.wake.miss_r,
         r.wake.segments);
+  if (r.stability.states > 0) {
+    std::printf("\nstability (Floquet, frozen inflow, %d states): largest multiplier %.4f (%s)\n",
+                r.stability.states, r.stability.largest_multiplier, r.stability.largest_mode.c_str());
+    std::printf("  mode        frequency (/rev)  damping ratio  multiplier  participation\n");
+    for (const auto& md : r.stability.modes)
+      std::printf("  %-10s  %16.4f  %13.4f  %10.4f  %13.2f\n", md.mode.c_str(), md.frequency, md.damping,
+                  md.multiplier, md.participation);
+  } else if (!r.stability_error.empty()) {
+    std::printf("\nstability: not computed: %s\n", r.stability_error.c_str());
+  }
   if (r.actuated && cfg.actuator.kind == ActuatorKind::microflap)
     std::printf("microflap: mean deflection %.4f c (actuation power not modelled)\n", r.mean_deflection);
   else if (r.actuated)
@@ -397,6 +434,9 @@ void register_case_command(CLI::App& app) {
                   "free wake: write the tip-vortex geometry (CSV; scripts/plot_wake.py)");
   sub->add_option("--inflow-map", args->inflow_map,
                   "free wake: write the induced velocity at the stations over azimuth (CSV)");
+  sub->add_flag("--stability", args->stability,
+                "Floquet stability of the converged response (frozen inflow): frequency and damping of each "
+                "blade mode (seconds more)");
   sub->callback([args] {
     const CaseConfig cfg = load_case_config(args->file, args->sets);
     check_table_files(cfg, [&](std::string_view key) { return where_set(key, args->file, args->sets); });
@@ -405,6 +445,7 @@ void register_case_command(CLI::App& app) {
     opt.loads_map = !args->loads_map.empty();
     if (opt.loads_map) check_output_file(args->loads_map, "--loads-map");
     opt.wake = !args->wake.empty() || !args->inflow_map.empty();
+    opt.stability = args->stability;
     if (opt.wake && cfg.inflow.model != InflowModel::free_wake)
       throw Exit(2, "--wake and --inflow-map need inflow.model = \"free_wake\"");
     if (!args->wake.empty()) check_output_file(args->wake, "--wake");
@@ -414,6 +455,7 @@ void register_case_command(CLI::App& app) {
     try {
       if (cfg.control.hhc != HhcMode::none) {
         if (opt.loads_map) throw Exit(2, "--loads-map is not available with control.hhc (closed loop)");
+        if (opt.stability) throw Exit(2, "--stability is not available with control.hhc (closed loop)");
         cl = run_closed_loop(cfg);
         r = cl->final.revolutions > 0 ? cl->final : cl->baseline;
       } else {

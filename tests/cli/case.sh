@@ -105,6 +105,35 @@ assert abs(a["mean_deflection"] - 0.0075) < 1e-9, a
 assert "estimate" in a["increment_table"], a
 PY
 
+# A response that grows without bound says so (engine/dynamics/response_growth.hpp): a soft torsion
+# mode with dynamic stall (low k_m/c and torsion frequency, nose-down C_m0; README, "Which estimates
+# matter") twists the tip by thousands of degrees before CVODE gives up, and the reason names it.
+"$BIN" case --json --set blade.radius_of_gyration=0.205 --set aero.cm0=-0.017 --set blade.torsion_frequency=2.9 \
+  >"$TMP/u.json" 2>/dev/null
+st=$?
+[ $st -eq 3 ] || fail "unstable case exited $st, expected 3"
+grep -q "elastic tip twist grew from" "$TMP/u.json" || fail "no growth in the reason: $(cat "$TMP/u.json")"
+grep -q "unstable" "$TMP/u.json" || fail "the reason does not say unstable: $(cat "$TMP/u.json")"
+grep -q "grew from" "$TMP/a.json" && fail "a converged case carries a growth diagnosis"
+
+# --stability: the Floquet analysis of the converged response (README, "Stability"); the default rotor
+# is stable, its least damped eigenvalue the lag 1 - torsion 1 exponent (multiplier 0.88 measured).
+"$BIN" case --json --stability >"$TMP/s.json" 2>"$TMP/err" || fail "case --stability exited $?: $(cat "$TMP/err")"
+python3 - "$TMP/s.json" <<'PY' || fail "stability JSON: $(head -c 600 "$TMP/s.json")"
+import json, sys
+s = json.load(open(sys.argv[1]))["stability"]
+assert s["method"] == "Floquet, frozen inflow" and s["states"] > 14, s
+assert 0.5 < s["largest_multiplier"] < 1.0, s
+assert s["largest_mode"] in ("lag 1", "torsion 1"), s
+m = s["modes"]
+assert m[0]["multiplier"] == s["largest_multiplier"]
+assert all(a["multiplier"] >= b["multiplier"] for a, b in zip(m, m[1:]))
+for k in ("mode", "frequency_per_rev", "damping_ratio", "decay_per_rad", "multiplier", "participation"):
+    assert k in m[0], k
+PY
+"$BIN" case --stability --set control.hhc=classical >/dev/null 2>&1
+[ $? -eq 2 ] || fail "--stability with a closed loop is not exit 2"
+
 # The default job (no sub-command) is the default sweep: a cube in the working directory, and where
 # it is and how to open it on stdout; run again, it reports the finished cube.
 (cd "$TMP" && "$BIN" >default.txt 2>&1) || fail "default job exited $?: $(tail -3 "$TMP/default.txt")"
