@@ -7,6 +7,7 @@
 #include "engine/config/config_error.hpp"
 #include "engine/config/input_file.hpp"
 #include "engine/config/table_files.hpp"
+#include "engine/structure/mass_distribution.hpp"
 #include "engine/structure/stiffness_distribution.hpp"
 
 namespace rs {
@@ -21,6 +22,8 @@ void check_table_files(const CaseConfig& cfg, const std::function<std::string(st
                                   cfg.aero.airfoil_fit_max_deg, f.path);
       } else if (f.key == "blade.stiffness_table") {
         (void)structure::StiffnessDistribution::load(f.path, cfg.rotor.root_offset);
+      } else if (f.key == "blade.mass_table") {
+        (void)structure::MassDistribution::load(f.path, cfg.rotor.root_offset);
       } else if (f.key == "actuator.afc_table") {
         (void)actuators::AfcSchedule::load(f.path);
       } else if (f.key == "actuator.microflap_table") {

@@ -47,6 +47,9 @@ struct BladeConfig {
   // Optional CSV of the relative spanwise EI_flap, EI_lag, GJ (engine/structure/stiffness_distribution.hpp);
   // empty: a uniform blade.
   std::string stiffness_table;
+  // Optional CSV of the relative spanwise mass per length (engine/structure/mass_distribution.hpp);
+  // empty: a uniform blade.
+  std::string mass_table;
 };
 
 struct AeroConfig {

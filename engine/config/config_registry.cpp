@@ -221,6 +221,7 @@ std::vector<KeyInfo> build_registry() {
       RS_KEY(integer, blade, torsion_modes, "1", {in(1), in(20)}, "S", "Rotating torsion modes kept; must be <= blade.ritz_functions"),
       RS_KEY(integer, blade, gauss_points, "1", {in(4), in(200)}, "", "Gauss points over the span for the structural integrals"),
       RS_KEY(text, blade, stiffness_table, "E", "CSV of the relative spanwise EI_flap, EI_lag, GJ against r/R (docs/blade_stiffness_table.md), each scaled to a mean of 1 over the blade, the level set by the blade.*_frequency targets; empty: a uniform blade"),
+      RS_KEY(text, blade, mass_table, "E", "CSV of the relative spanwise mass per length against r/R (docs/blade_mass_table.md), scaled so that the blade's flap inertia about the hub is the uniform blade's (the Lock number keeps its meaning); empty: a uniform blade"),
       // ---- [aero] --------------------------------------------------------------------------------------
       RS_KEY(integer, aero, stations, "1", {in(3), in(200)}, "S", "Aerodynamic stations between aero.root_cutout and the tip (seed Fig. 3.1)"),
       RS_KEY(real, aero, root_cutout, "R", {in(0), ex(1)}, "S", "Root cutout r/R: no airloads inboard of it"),

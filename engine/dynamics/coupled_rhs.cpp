@@ -82,7 +82,9 @@ void CoupledRhs::evaluate(double psi, const double* y, double* ydot, RootLoads* 
   std::fill(gen_.begin(), gen_.end(), 0.0);
 
   // ---- Structure: inertial (without the modal accelerations), gravitational and elastic loads at the
-  // Gauss points, projected on the modes by virtual work (seed C.8-C.10, B.34-B.35, B.58).
+  // Gauss points, projected on the modes by virtual work (seed C.8-C.10, B.34-B.35, B.58). The modes
+  // are orthonormal in the blade's mass (int m W_j W_k = delta_jk), so the modal accelerations' part
+  // is the diagonal generalized mass below whatever the mass distribution.
   const ModeTable& st = m_.structure;
   const int ns = st.n;
   auto structural_point = [&](int i, ElasticAxisState<double>& e, double p2[3], double& qx, double theta1,
@@ -111,6 +113,9 @@ void CoupledRhs::evaluate(double psi, const double* y, double* ydot, RootLoads* 
     const double theta1 = th.value + e.phi;
     double p2[3], qx;
     structural_point(i, e, p2, qx, theta1, th);
+    // Per unit length: the point's mass per length (blade.mass_table; 1 for a uniform blade).
+    const double mi = m_.mass_at[i];
+    p2[0] *= mi, p2[1] *= mi, p2[2] *= mi, qx *= mi;
     if (loads) {  // for the force summation
       double* kept = &point_loads_[7 * static_cast<std::size_t>(i)];
       kept[0] = p2[0], kept[1] = p2[1], kept[2] = p2[2], kept[3] = qx;
@@ -354,10 +359,11 @@ void CoupledRhs::evaluate(double psi, const double* y, double* ydot, RootLoads* 
       for (int j = 0; j < nw; ++j) wdd += st.W[j * ns + i] * qdd_[j];
       for (int j = 0; j < nv; ++j) vdd += st.V[j * ns + i] * qdd_[nw + j];
       for (int j = 0; j < np; ++j) phidd += st.P[j * ns + i] * qdd_[nw + nv + j];
-      p2[0] -= -s * wdd;
-      p2[1] -= vdd;
-      p2[2] -= c * wdd;
-      qx -= m_.km_sq * phidd;
+      const double mi = m_.mass_at[i];
+      p2[0] -= mi * (-s * wdd);
+      p2[1] -= mi * vdd;
+      p2[2] -= mi * (c * wdd);
+      qx -= mi * m_.km_sq * phidd;
       const double wt = st.weight[i];
       for (int k = 0; k < 3; ++k) L[k] += wt * p2[k];
       L[3] += wt * (R[1] * p2[2] - R[2] * p2[1] + qx * c);

@@ -92,7 +92,7 @@ RotorModel make_rotor_model(const CaseConfig& cfg, actuators::TableCache* tables
   m.nq = m.nw + m.nv + m.np;
   if (m.nw > 8 || m.nv > 8 || m.np > 8) throw std::invalid_argument("at most 8 modes per direction");
 
-  const structure::Quadrature qs = structure::gauss_legendre(cfg.blade.gauss_points, 0.0, m.length);
+  const structure::Quadrature qs = structure::structural_quadrature(in, m.length, cfg.blade.gauss_points);
   tabulate(m.modes, qs.x, qs.w, m.structure);
   for (double x : qs.x) {
     m.flap_stiffness_at.push_back(m.flap_stiffness *
@@ -101,7 +101,9 @@ RotorModel make_rotor_model(const CaseConfig& cfg, actuators::TableCache* tables
                                  structure::relative_stiffness(in, structure::Direction::lag, x));
     m.torsion_stiffness_at.push_back(m.torsion_stiffness *
                                      structure::relative_stiffness(in, structure::Direction::torsion, x));
+    m.mass_at.push_back(structure::relative_mass(in, x));
   }
+  m.blade_mass = in.mass ? in.mass->total() : m.length;
   // Aerodynamic stations are Gauss points over [cutout, tip] so the airload projection on the modes
   // is a Gauss quadrature of its own (no airloads inboard of the cutout, seed Fig. 3.1).
   const double x_cut = cfg.aero.root_cutout - m.e;

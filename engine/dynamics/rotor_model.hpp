@@ -44,6 +44,10 @@ struct RotorModel {
   // EI_flap, EI_lag, GJ at the structural quadrature points (the span means above times
   // blade.stiffness_table's shape; constant for a uniform blade).
   std::vector<double> flap_stiffness_at, lag_stiffness_at, torsion_stiffness_at;
+  // Mass per length (by m0) at the structural quadrature points (blade.mass_table's, 1 for a uniform
+  // blade), and the blade's mass int m dx (by m0 R; the length for a uniform blade).
+  std::vector<double> mass_at;
+  double blade_mass = 1.0;
   double min_section_speed = 0.02;  // U = sqrt(U_T^2 + this^2) in the section model (/ Omega R)
   double min_section_mach = 0.05;   // smooth floor on the Mach number given to the section model
   structure::BladeModes modes;
@@ -68,7 +72,7 @@ struct RotorModel {
   double force_scale() const;               // N per unit nondimensional force (m0 Omega^2 R^2)
   double moment_scale() const;              // N m per unit nondimensional moment (m0 Omega^2 R^3)
   double thrust_coefficient_scale() const;  // C_T per unit nondimensional force: 1 / (rho pi)
-  double blade_weight() const { return gravity * length; }  // one blade, nondimensional force
+  double blade_weight() const { return gravity * blade_mass; }  // one blade, nondimensional force
 };
 
 // tables: the sweep's loaded actuator tables to share (null: each model loads its own).

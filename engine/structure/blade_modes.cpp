@@ -40,13 +40,43 @@ struct Ritz {
   Eigen::MatrixXd mass, stiff, rot;
 };
 
+// The tables' stations inside (0, L), as span coordinates, with 0 and L, sorted.
+std::vector<double> table_cuts(const BladeModeInput& in, double L) {
+  std::vector<double> cuts{0.0, L};
+  for (const std::vector<double>* nodes :
+       {in.distribution ? &in.distribution->nodes() : nullptr, in.mass ? &in.mass->nodes() : nullptr})
+    if (nodes)
+      for (double r : *nodes)
+        if (r - in.root_offset > 0.0 && r - in.root_offset < L) cuts.push_back(r - in.root_offset);
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  return cuts;
+}
+
+// 16-point Gauss-Legendre panels over [0, L], split at the stiffness and mass tables' stations: their
+// piecewise-linear values have kinks there, which a panel across one integrates only to ~1e-4 (the
+// modes' mass orthonormality, measured), a panel between them to round-off.
+Quadrature span_quadrature(const BladeModeInput& in, double L, int panels) {
+  const std::vector<double> cuts = table_cuts(in, L);
+  if (cuts.size() == 2) return gauss_legendre(16, 0.0, L, panels);
+  Quadrature q;
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    const double a = cuts[k], b = cuts[k + 1];
+    const int p = std::max(1, static_cast<int>(std::ceil(panels * (b - a) / L)));
+    const Quadrature part = gauss_legendre(16, a, b, p);
+    q.x.insert(q.x.end(), part.x.begin(), part.x.end());
+    q.w.insert(q.w.end(), part.w.begin(), part.w.end());
+  }
+  return q;
+}
+
 Ritz ritz_matrices(const BladeModeInput& in, Direction d, const CantileverBasis& basis) {
   const int n = basis.size();
   const double e = in.root_offset, L = basis.length();
   // 16-point panels, at least one per basis function: the product of two modes of wavenumber beta_n
   // has ~beta_n L / pi half-waves, well resolved this way (tested by refining).
   const int panels = in.quadrature_panels > 0 ? in.quadrature_panels : std::max(4, n);
-  const Quadrature q = gauss_legendre(16, 0.0, L, panels);
+  const Quadrature q = span_quadrature(in, L, panels);
   Ritz r{Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd::Zero(n, n)};
   Eigen::VectorXd f(n), d1(n), d2(n);
   for (std::size_t k = 0; k < q.x.size(); ++k) {
@@ -57,13 +87,14 @@ Ritz ritz_matrices(const BladeModeInput& in, Direction d, const CantileverBasis&
       else
         basis.bending(j, x, f[j], d1[j], d2[j]);
     }
-    r.mass.noalias() += w * f * f.transpose();
+    const double wm = in.mass ? w * in.mass->at(e + x) : w;
+    r.mass.noalias() += wm * f * f.transpose();
     const double ws = in.distribution ? w * relative_stiffness(in, d, x) : w;
     if (d == Direction::torsion) {
       r.stiff.noalias() += (ws / in.km_sq) * d1 * d1.transpose();
     } else {
-      // Centrifugal tension at unit rotor speed: T = int_x^L (e + xi) dxi.
-      const double T = e * (L - x) + 0.5 * (L * L - x * x);
+      // Centrifugal tension at unit rotor speed: T = int_x^L m (e + xi) dxi.
+      const double T = in.mass ? in.mass->tension(e + x) : e * (L - x) + 0.5 * (L * L - x * x);
       r.stiff.noalias() += ws * d2 * d2.transpose();
       r.rot.noalias() += (w * T) * d1 * d1.transpose();
     }
@@ -133,7 +164,7 @@ ModeSet compute_modes(const BladeModeInput& in, Direction d, int count) {
   std::vector<ModeShape1D> shapes;
   std::vector<double> freqs;
   for (int j = 0; j < count; ++j) {
-    // Eigen returns eigenvalues ascending with q^T M q = 1, i.e. int f^2 = 1 already.
+    // Eigen returns eigenvalues ascending with q^T M q = 1, i.e. int m f^2 = 1 already.
     Eigen::VectorXd c = es.eigenvectors().col(j);
     double tip = 0;
     for (int i = 0; i < c.size(); ++i) {
@@ -153,6 +184,24 @@ ModeSet compute_modes(const BladeModeInput& in, Direction d, int count) {
 
 double relative_stiffness(const BladeModeInput& in, Direction d, double x) {
   return in.distribution ? in.distribution->at(d, in.root_offset + x) : 1.0;
+}
+
+double relative_mass(const BladeModeInput& in, double x) {
+  return in.mass ? in.mass->at(in.root_offset + x) : 1.0;
+}
+
+Quadrature structural_quadrature(const BladeModeInput& in, double L, int points) {
+  const std::vector<double> cuts = table_cuts(in, L);
+  if (cuts.size() == 2) return gauss_legendre(points, 0.0, L);
+  Quadrature q;
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    const double a = cuts[k], b = cuts[k + 1];
+    const int n = std::max(3, static_cast<int>(std::lround(points * (b - a) / L)));
+    const Quadrature part = gauss_legendre(n, a, b);
+    q.x.insert(q.x.end(), part.x.begin(), part.x.end());
+    q.w.insert(q.w.end(), part.w.begin(), part.w.end());
+  }
+  return q;
 }
 
 BladeModes compute_blade_modes(const BladeModeInput& in) {
@@ -236,6 +285,9 @@ BladeModeInput blade_mode_input(const rs::CaseConfig& cfg) {
   if (!cfg.blade.stiffness_table.empty())
     in.distribution = std::make_shared<const StiffnessDistribution>(
         StiffnessDistribution::load(cfg.blade.stiffness_table, cfg.rotor.root_offset));
+  if (!cfg.blade.mass_table.empty())
+    in.mass = std::make_shared<const MassDistribution>(
+        MassDistribution::load(cfg.blade.mass_table, cfg.rotor.root_offset));
   in.flap_stiffness = cfg.blade.flap_stiffness
                           ? *cfg.blade.flap_stiffness
                           : stiffness_for_frequency(in, Direction::flap, cfg.blade.flap_frequency);

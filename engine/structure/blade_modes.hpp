@@ -1,5 +1,6 @@
 #pragma once
-// Uncoupled rotating flap, lag and torsion modes of a uniform hingeless blade, each by Rayleigh-Ritz on
+// Uncoupled rotating flap, lag and torsion modes of a hingeless blade (uniform, or with spanwise
+// stiffness and mass tables), each by Rayleigh-Ritz on
 // the exact nonrotating cantilever modes (seed app. C, eqs. C.1-C.3). Nondimensional like the seed:
 // R = 1, mass per length m0 = 1, time 1/Omega_nom; the span coordinate x runs from the root offset e
 // (x = 0, clamped) to the tip (x = L = 1 - e).
@@ -13,6 +14,7 @@
 
 #include "engine/config/case_config.hpp"
 #include "engine/structure/cantilever_basis.hpp"
+#include "engine/structure/mass_distribution.hpp"
 #include "engine/structure/stiffness_distribution.hpp"
 
 namespace rs::structure {
@@ -64,6 +66,10 @@ struct BladeModeInput {
   // Spanwise shape of EI_flap, EI_lag, GJ (mean 1 over the blade; the stiffnesses above are then the
   // span means); null: uniform.
   std::shared_ptr<const StiffnessDistribution> distribution;
+  // Spanwise mass per length (by m0; blade.mass_table, scaled to the uniform blade's flap inertia about
+  // the hub): it weighs the Ritz mass integrals (k_m^2 m for torsion) and sets the centrifugal tension
+  // T = Om^2 int_x^L m (e + xi) dxi; the modes are then normalised int m f^2 = 1. Null: uniform.
+  std::shared_ptr<const MassDistribution> mass;
 };
 
 struct BladeModes {
@@ -76,6 +82,15 @@ BladeModes compute_blade_modes(const BladeModeInput&);
 // The relative stiffness of direction d at span coordinate x (from the root offset): 1 for a uniform
 // blade.
 double relative_stiffness(const BladeModeInput& in, Direction d, double x);
+// The mass per length (by m0) at span coordinate x: 1 for a uniform blade.
+double relative_mass(const BladeModeInput& in, double x);
+
+// Gauss-Legendre points over the span [0, L] for the coupled blade's structural integrals: `points`
+// of them in one panel for a uniform blade; with stiffness or mass tables, split at the tables'
+// stations (their kinks), max(3, points x length / L) in each piece, so that the right-hand side's
+// integrals agree with the modes' (measured: 1e-3 in the vacuum frequencies of a kinked mass table
+// with 24 points in one panel, 2e-4 split).
+Quadrature structural_quadrature(const BladeModeInput& in, double L, int points);
 
 // Modes of one direction only; `count` modes from in.ritz_functions basis functions.
 ModeSet compute_modes(const BladeModeInput& in, Direction d, int count);

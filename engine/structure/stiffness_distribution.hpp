@@ -25,6 +25,7 @@ class StiffnessDistribution {
 
   // The scaled distribution of direction d at r/R (held at the ends outside the table).
   double at(Direction d, double r) const;
+  const std::vector<double>& nodes() const { return r_; }  // r/R of the table's stations
 
  private:
   std::vector<double> r_;

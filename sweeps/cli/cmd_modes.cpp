@@ -76,7 +76,13 @@ void print_modes(const rs::CaseConfig& cfg, const st::BladeModeInput& in, bool j
               << ", \"ritz_functions\": " << in.ritz_functions << "}\n";
     return;
   }
-  std::printf("Uncoupled rotating blade modes (uniform hingeless blade, seed app. C)\n");
+  const char* blade = in.distribution && in.mass ? "hingeless blade with stiffness and mass tables"
+                      : in.distribution          ? "hingeless blade with a stiffness table"
+                      : in.mass                  ? "hingeless blade with a mass table"
+                                                 : "uniform hingeless blade";
+  std::printf("Uncoupled rotating blade modes (%s, seed app. C)\n", blade);
+  if (in.mass)
+    std::printf("  blade mass %.6g m0 R (uniform blade: %.6g)\n", in.mass->total(), 1.0 - in.root_offset);
   std::printf("  e/R = %g, Omega = %g rad/s, k_m/R = %.6g, %d Ritz functions\n\n", in.root_offset, om,
               std::sqrt(in.km_sq), in.ritz_functions);
   std::printf("  %-8s %4s %12s %12s\n", "mode", "", "/rev", "rad/s");

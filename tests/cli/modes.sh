@@ -90,6 +90,24 @@ printf 'r_over_R,flap,lag,torsion\n0.1,1,1,1\n1,1,1,1\n' >"$TMP/short.csv"
 [ $? -eq 2 ] || fail "a stiffness table not covering the blade: not exit 2"
 grep -q "short.csv:2: column 'r_over_R': the stations must cover the blade" "$TMP/err" || fail "message: $(cat "$TMP/err")"
 
+# A mass table (docs/blade_mass_table.md): the first modes stay on their targets (the stiffness level
+# follows), a heavy root and tip raise the second flap mode (more mass where it moves little); a bad
+# table is exit 2 naming the file, line and column, from `case` too.
+printf 'r_over_R,mass\n0,3\n0.2,3\n0.22,1\n0.9,1\n0.92,2\n1.0,2\n' >"$TMP/mass.csv"
+"$BIN" modes --json --set blade.mass_table="$TMP/mass.csv" >"$TMP/m.json" || fail "modes with a mass table"
+python3 - "$TMP/m.json" <<'PY' || fail "mass table modes: $(cat "$TMP/m.json")"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert abs(d["flap"][0] - 1.12) < 1e-8 and abs(d["lag"][0] - 0.73) < 1e-8, d
+assert d["flap"][1] > 3.4, d  # uniform blade: 3.36
+PY
+"$BIN" modes --set blade.mass_table="$TMP/mass.csv" | grep -q "blade mass 1.19" || fail "modes does not print the blade mass"
+printf 'r_over_R,mass\n0,1\n0.5,-1\n1,1\n' >"$TMP/badmass.csv"
+"$BIN" case --set blade.mass_table="$TMP/badmass.csv" >"$TMP/out" 2>"$TMP/err"
+[ $? -eq 2 ] || fail "a negative mass: not exit 2"
+grep -q "blade.mass_table.*badmass.csv:3: column 'mass': mass per length must be > 0" "$TMP/err" ||
+  fail "message: $(cat "$TMP/err")"
+
 # Unreachable target: exit 2 with a message naming the direction, nothing on stdout.
 "$BIN" modes --set blade.lag_frequency=0.01 --json >"$TMP/out" 2>"$TMP/err"
 rc=$?

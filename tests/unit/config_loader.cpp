@@ -27,7 +27,7 @@ namespace {
   X(blade, flap_frequency) X(blade, lag_frequency) X(blade, torsion_frequency)                           \
   X(blade, flap_stiffness) X(blade, lag_stiffness) X(blade, torsion_stiffness)                           \
   X(blade, radius_of_gyration) X(blade, damping_ratio) X(blade, ritz_functions)                          \
-  X(blade, flap_modes) X(blade, lag_modes) X(blade, torsion_modes) X(blade, gauss_points) X(blade, stiffness_table)                \
+  X(blade, flap_modes) X(blade, lag_modes) X(blade, torsion_modes) X(blade, gauss_points) X(blade, stiffness_table) X(blade, mass_table)                \
   X(aero, stations) X(aero, root_cutout) X(aero, indicial) X(aero, rfa_table) X(aero, cd0)               \
   X(aero, cd1) X(aero, cd2) X(aero, cm0) X(aero, dynamic_stall) X(aero, reverse_flow) X(aero, quasi_steady_noncirculatory)                    \
   X(aero, onera_a0) X(aero, onera_a2) X(aero, onera_r0) X(aero, onera_r2) X(aero, onera_e2)              \

@@ -6,19 +6,26 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "engine/config/config_loader.hpp"
 #include "engine/dynamics/floquet.hpp"
 #include "engine/dynamics/rotor_inflow.hpp"
+#include "tests/support/scratch_path.hpp"
 
 namespace {
 
-TEST(Floquet, VacuumModesHaveTheirFrequencyAndDampingRatio) {
+// The vacuum check for one configuration: every blade mode's Floquet frequency, damping ratio and
+// multiplier against the oscillator with the Ritz frequency.
+void check_vacuum(std::vector<std::string> sets) {
   const double zeta = 0.02;
-  const auto cfg = rs::load_case_config("", {"rotor.lock_number=1e-6", "rotor.precone_deg=0",
-                                             "rotor.twist_deg=0", "blade.damping_ratio=0.02", "flight.mu=0"});
+  for (const char* s : {"rotor.lock_number=1e-6", "rotor.precone_deg=0", "rotor.twist_deg=0",
+                        "blade.damping_ratio=0.02", "flight.mu=0"})
+    sets.push_back(s);
+  const auto cfg = rs::load_case_config("", sets);
   const auto m = rs::dynamics::make_rotor_model(cfg);
   auto inflow = rs::dynamics::make_rotor_inflow(m);
   std::vector<double> s(static_cast<std::size_t>(inflow->state_size()), 0.0);
@@ -55,6 +62,19 @@ TEST(Floquet, VacuumModesHaveTheirFrequencyAndDampingRatio) {
   EXPECT_NEAR(f.largest_multiplier, slowest, 1e-4);
   EXPECT_EQ(f.largest_mode, "lag 1");
   EXPECT_EQ(f.revolutions, 2L * m.state_size());
+}
+
+TEST(Floquet, VacuumModesHaveTheirFrequencyAndDampingRatio) {
+  check_vacuum({});
+}
+
+// With a spanwise mass table the coupled right-hand side's inertial loads (per structural point, times
+// m(x)) must give the frequencies the Ritz modes found with the same m(x): two formulations again, now
+// of the mass distribution (engine/structure/mass_distribution.hpp).
+TEST(Floquet, VacuumModesWithAMassTableHaveTheRitzFrequencies) {
+  const auto path = rs::test::scratch_path("mass.csv");
+  std::ofstream(path) << "r_over_R,mass\n0,3\n0.2,3\n0.22,1\n0.9,1\n0.92,2\n1.0,2\n";
+  check_vacuum({"blade.mass_table=" + path.string(), "blade.gauss_points=24"});
 }
 
 }  // namespace

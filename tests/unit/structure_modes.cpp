@@ -10,6 +10,7 @@
 #include "engine/config/config_error.hpp"
 #include "engine/structure/blade_modes.hpp"
 #include "engine/structure/cantilever_basis.hpp"
+#include "engine/structure/mass_distribution.hpp"
 #include "engine/structure/stiffness_distribution.hpp"
 
 using namespace rs::structure;
@@ -413,4 +414,139 @@ TEST(StiffnessDistribution, BadTablesNameTheLine) {
   EXPECT_NE(error_of(h + "0,1,1,1\n").find("at least 2 stations"), std::string::npos);
   EXPECT_NE(error_of("r_over_R,flap,lag\n0,1,1\n1,1,1\n").find("column 'torsion': missing from the header"),
             std::string::npos);
+}
+
+namespace {
+
+// The finite elements above with a mass per length m(x): int EI w''^2 + Om^2 T w'^2 - lag Om^2 m w^2
+// against int m w^2, the tension T(x) = int_x^L m (e + xi) dxi integrated here by its own quadrature
+// (not the table's exact integral). The torsion analogue: int GJ phi'^2 + Om^2 m k^2 phi^2 (propeller
+// moment, thin section) against int m k^2 phi^2, with linear elements.
+Eigen::VectorXd hermite_fem_mass(double e, double EI, const std::function<double(double)>& m, int elements,
+                                 bool lag) {
+  const double L = 1 - e, h = L / elements;
+  const int n = 2 * (elements + 1);
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n), M = Eigen::MatrixXd::Zero(n, n);
+  const Quadrature q = gauss_legendre(5, 0.0, 1.0);
+  const Quadrature fine = gauss_legendre(8, 0.0, 1.0);
+  auto tension = [&](double x) {
+    double T = 0.0;  // int_x^L m (e + xi) dxi, 200 panels of 8 points
+    const int panels = 200;
+    for (int p = 0; p < panels; ++p)
+      for (std::size_t k = 0; k < fine.x.size(); ++k) {
+        const double d = (L - x) / panels, xi = x + d * (p + fine.x[k]);
+        T += d * fine.w[k] * m(xi) * (e + xi);
+      }
+    return T;
+  };
+  for (int el = 0; el < elements; ++el)
+    for (std::size_t k = 0; k < q.x.size(); ++k) {
+      const double t = q.x[k], x = el * h + h * t, w = q.w[k] * h;
+      const double N[4] = {1 - 3 * t * t + 2 * t * t * t, h * (t - 2 * t * t + t * t * t),
+                           3 * t * t - 2 * t * t * t, h * (-t * t + t * t * t)};
+      const double N1[4] = {(-6 * t + 6 * t * t) / h, 1 - 4 * t + 3 * t * t, (6 * t - 6 * t * t) / h,
+                            -2 * t + 3 * t * t};
+      const double N2[4] = {(-6 + 12 * t) / (h * h), (-4 + 6 * t) / h, (6 - 12 * t) / (h * h),
+                            (-2 + 6 * t) / h};
+      const double T = tension(x), mx = m(x);
+      for (int a = 0; a < 4; ++a)
+        for (int b = 0; b < 4; ++b) {
+          K(2 * el + a, 2 * el + b) +=
+              w * (EI * N2[a] * N2[b] + T * N1[a] * N1[b] - (lag ? mx : 0.0) * N[a] * N[b]);
+          M(2 * el + a, 2 * el + b) += w * mx * N[a] * N[b];
+        }
+    }
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K.bottomRightCorner(n - 2, n - 2),
+                                                               M.bottomRightCorner(n - 2, n - 2));
+  return es.eigenvalues();
+}
+
+}  // namespace
+
+// A spanwise mass distribution (blade.mass_table): its scaling keeps the flap inertia about the hub,
+// its tension is the exact integral, and the Ritz frequencies match the finite elements with the same
+// m(x): a heavy root (3x over the inner 0.2 R) and a tip weight (2x outboard of 0.92 R).
+TEST(MassDistribution, ScaledToTheFlapInertiaAndRitzMatchesFiniteElements) {
+  const std::string csv = "r_over_R,mass\n0,3\n0.2,3\n0.22,1\n0.9,1\n0.92,2\n1.0,2\n";
+  for (double e : {0.0, 0.05}) {
+    const auto d = std::make_shared<const MassDistribution>(MassDistribution::parse(csv, "m.csv", e));
+    // Independent integrals by a fine midpoint rule: flap inertia, tension at 0.5 R, total mass.
+    const int n = 200000;
+    double inertia = 0.0, tension = 0.0, total = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const double r = e + (1 - e) * (k + 0.5) / n, dr = (1 - e) / n;
+      inertia += d->at(r) * r * r * dr;
+      total += d->at(r) * dr;
+      if (r > 0.5) tension += d->at(r) * r * dr;
+    }
+    EXPECT_NEAR(inertia, (1 - e * e * e) / 3, 1e-8) << e;
+    EXPECT_NEAR(d->total(), total, 1e-8) << e;
+    EXPECT_NEAR(d->tension(0.5), tension, 2e-5) << e;  // the midpoint rule's error at the node 0.5 R
+    EXPECT_NEAR(d->tension(1.0), 0.0, 1e-15);
+    BladeModeInput in = uniform(e, 0.004, 1.0);
+    in.mass = d;
+    in.ritz_functions = 16;
+    in.flap_modes = in.lag_modes = 3;
+    const BladeModes m = compute_blade_modes(in);
+    auto mass = [&](double x) { return d->at(e + x); };
+    const Eigen::VectorXd flap = hermite_fem_mass(e, 0.004, mass, 100, false),
+                          lag = hermite_fem_mass(e, 0.004, mass, 100, true);
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_NEAR(m.flap.frequency(j), std::sqrt(flap[j]), 5e-3 * std::sqrt(flap[j])) << e << " flap " << j;
+      EXPECT_NEAR(m.lag.frequency(j), std::sqrt(lag[j]), 5e-3 * std::sqrt(lag[j])) << e << " lag " << j;
+    }
+    // The modes are orthonormal in the blade's mass (a quadrature of its own, split at the table's kinks).
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        double mij = 0.0;
+        const double cuts[] = {0.0, 0.2 - e, 0.22 - e, 0.9 - e, 0.92 - e, 1 - e};
+        for (int c = 0; c < 5; ++c) {
+          const Quadrature q = gauss_legendre(20, cuts[c], cuts[c + 1], 8);
+          for (std::size_t k = 0; k < q.x.size(); ++k) {
+            double fi, fj, a, b;
+            m.flap.eval(i, q.x[k], fi, a, b);
+            m.flap.eval(j, q.x[k], fj, a, b);
+            mij += q.w[k] * d->at(e + q.x[k]) * fi * fj;
+          }
+        }
+        EXPECT_NEAR(mij, i == j ? 1.0 : 0.0, 1e-9) << i << j;
+      }
+  }
+}
+
+TEST(MassDistribution, AUniformTableIsTheUniformBlade) {
+  BladeModeInput in = uniform(0.05, 0.01, 1.0);
+  const BladeModes a = compute_blade_modes(in);
+  in.mass = std::make_shared<const MassDistribution>(
+      MassDistribution::parse("r_over_R,mass\n0,7\n1,7\n", "m.csv", 0.05));
+  EXPECT_NEAR(in.mass->at(0.5), 1.0, 1e-14);
+  EXPECT_NEAR(in.mass->total(), 0.95, 1e-14);
+  const BladeModes b = compute_blade_modes(in);
+  for (int j = 0; j < 3; ++j)
+    EXPECT_NEAR(a.flap.frequency(j), b.flap.frequency(j), 1e-12 * a.flap.frequency(j));
+  for (int j = 0; j < 2; ++j) EXPECT_NEAR(a.lag.frequency(j), b.lag.frequency(j), 1e-12 * a.lag.frequency(j));
+  for (int j = 0; j < 2; ++j)
+    EXPECT_NEAR(a.torsion.frequency(j), b.torsion.frequency(j), 1e-12 * a.torsion.frequency(j));
+}
+
+TEST(MassDistribution, BadTablesNameTheLine) {
+  auto error_of = [](const std::string& text, double e = 0.0) {
+    try {
+      MassDistribution::parse(text, "m.csv", e);
+    } catch (const rs::ConfigError& x) {
+      return std::string(x.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error_of("r_over_R,mass\n0,1\n0.5,0\n1,1\n")
+                .find("m.csv:3: column 'mass': mass per length must be > 0"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of("r_over_R,mass\n0,1\n0.5,1\n0.5,1\n1,1\n").find("m.csv:4: column 'r_over_R': must increase"),
+      std::string::npos);
+  EXPECT_NE(error_of("r_over_R,mass\n0.1,1\n1,1\n", 0.05)
+                .find("must cover the blade from rotor.root_offset = 0.05"),
+            std::string::npos);
+  EXPECT_NE(error_of("r_over_R,mass\n0,1\n").find("at least 2 stations"), std::string::npos);
+  EXPECT_NE(error_of("r_over_R\n0\n1\n").find("column 'mass': missing from the header"), std::string::npos);
 }
