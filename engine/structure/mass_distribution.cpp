@@ -8,25 +8,18 @@
 #include "engine/config/config_error.hpp"
 #include "engine/config/input_file.hpp"
 #include "engine/config/named_csv.hpp"
+#include "engine/structure/spanwise_table.hpp"
 
 namespace rs::structure {
 namespace {
 
 constexpr std::array<std::string_view, 2> kNames = {"r_over_R", "mass"};
 
-double interpolate(const std::vector<double>& x, const std::vector<double>& y, double v) {
-  if (v <= x.front()) return y.front();
-  if (v >= x.back()) return y.back();
-  const auto k = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), v) - x.begin()) - 1;
-  const double t = (v - x[k]) / (x[k + 1] - x[k]);
-  return y[k] + t * (y[k + 1] - y[k]);
-}
-
 // int_a^b m(s) s^p ds for m linear on [a, b]: 2-point Gauss-Legendre, exact up to s^3 (p <= 2).
 double moment(const std::vector<double>& x, const std::vector<double>& y, double a, double b, int p) {
   const double h = 0.5 * (b - a), c = 0.5 * (a + b), d = h / std::sqrt(3.0);
   double sum = 0.0;
-  for (double s : {c - d, c + d}) sum += interpolate(x, y, s) * std::pow(s, p);
+  for (double s : {c - d, c + d}) sum += interpolate_stations(x, y, s) * std::pow(s, p);
   return h * sum;
 }
 
@@ -39,26 +32,14 @@ MassDistribution MassDistribution::load(const std::string& path, double root_off
 
 MassDistribution MassDistribution::parse(const std::string& text, const std::string& src, double e) {
   const rs::NamedCsv csv = rs::read_named_csv(text, src, {kNames.begin(), kNames.end()}, "r_over_R, mass");
-  if (csv.rows.size() < 2)
-    rs::csv_fail(src, csv.last_line, "",
-                 "a mass table needs at least 2 stations, it has " + std::to_string(csv.rows.size()));
   MassDistribution d;
+  d.r_ = spanwise_stations(csv, src, e, "a mass table");
   for (std::size_t k = 0; k < csv.rows.size(); ++k) {
-    const auto& row = csv.rows[k];
-    if (k > 0 && !(row[0] > d.r_.back()))
-      rs::csv_fail(
-          src, csv.lines[k], "r_over_R",
-          "must increase strictly: " + rs::csv_number(row[0]) + " follows " + rs::csv_number(d.r_.back()));
-    if (!(row[1] > 0.0))
-      rs::csv_fail(src, csv.lines[k], "mass", "mass per length must be > 0, not " + rs::csv_number(row[1]));
-    d.r_.push_back(row[0]);
-    d.m_.push_back(row[1]);
+    const double m = csv.rows[k][1];
+    if (!(m > 0.0))
+      rs::csv_fail(src, csv.lines[k], "mass", "mass per length must be > 0, not " + rs::csv_number(m));
+    d.m_.push_back(m);
   }
-  if (d.r_.front() > e || d.r_.back() < 1.0)
-    rs::csv_fail(src, csv.lines.front(), "r_over_R",
-                 "the stations must cover the blade from rotor.root_offset = " + rs::csv_number(e) +
-                     " to the tip 1; they span " + rs::csv_number(d.r_.front()) + " to " +
-                     rs::csv_number(d.r_.back()));
   d.pts_ = {e};
   for (double r : d.r_)
     if (r > e && r < 1.0) d.pts_.push_back(r);
@@ -77,7 +58,7 @@ MassDistribution MassDistribution::parse(const std::string& text, const std::str
 }
 
 double MassDistribution::at(double r) const {
-  return interpolate(r_, m_, r);
+  return interpolate_stations(r_, m_, r);
 }
 
 double MassDistribution::tension(double r) const {

@@ -27,14 +27,28 @@ BladeModeInput uniform(double e, double EI, double r) {
 }
 
 // Independent check: cubic-Hermite beam finite elements (piecewise cubic, no cantilever functions),
-// same energy  int EI(x) w''^2 + Om^2 T w'^2 - lag Om^2 w^2  against  int w^2, clamped at x = 0 (x from
-// the root offset). Returns omega^2.
+// same energy  int EI(x) w''^2 + Om^2 T w'^2 - lag Om^2 m w^2  against  int m w^2, clamped at x = 0 (x
+// from the root offset). Returns omega^2. With a mass per length m(x) (else 1) the tension T(x) =
+// int_x^L m (e + xi) dxi is integrated here by its own quadrature (not the mass table's exact
+// integral); without, it is the closed form.
 Eigen::VectorXd hermite_fem(double e, const std::function<double(double)>& EI, double r, int elements,
-                            bool lag = false) {
+                            bool lag = false, const std::function<double(double)>& m = {}) {
   const double L = 1 - e, h = L / elements;
   const int n = 2 * (elements + 1);
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n), M = Eigen::MatrixXd::Zero(n, n);
   const Quadrature q = gauss_legendre(5, 0.0, 1.0);
+  const Quadrature fine = gauss_legendre(8, 0.0, 1.0);
+  auto tension = [&](double x) {
+    if (!m) return e * (L - x) + 0.5 * (L * L - x * x);
+    double T = 0.0;  // 200 panels of 8 points
+    const int panels = 200;
+    for (int p = 0; p < panels; ++p)
+      for (std::size_t k = 0; k < fine.x.size(); ++k) {
+        const double d = (L - x) / panels, xi = x + d * (p + fine.x[k]);
+        T += d * fine.w[k] * m(xi) * (e + xi);
+      }
+    return T;
+  };
   for (int el = 0; el < elements; ++el) {
     for (std::size_t k = 0; k < q.x.size(); ++k) {
       const double t = q.x[k], x = el * h + h * t, w = q.w[k] * h;
@@ -44,12 +58,12 @@ Eigen::VectorXd hermite_fem(double e, const std::function<double(double)>& EI, d
                             -2 * t + 3 * t * t};
       const double N2[4] = {(-6 + 12 * t) / (h * h), (-4 + 6 * t) / h, (6 - 12 * t) / (h * h),
                             (-2 + 6 * t) / h};
-      const double T = r * r * (e * (L - x) + 0.5 * (L * L - x * x));
+      const double T = r * r * tension(x), mx = m ? m(x) : 1.0;
       for (int a = 0; a < 4; ++a)
         for (int b = 0; b < 4; ++b) {
           K(2 * el + a, 2 * el + b) +=
-              w * (EI(x) * N2[a] * N2[b] + T * N1[a] * N1[b] - (lag ? r * r : 0.0) * N[a] * N[b]);
-          M(2 * el + a, 2 * el + b) += w * N[a] * N[b];
+              w * (EI(x) * N2[a] * N2[b] + T * N1[a] * N1[b] - (lag ? r * r * mx : 0.0) * N[a] * N[b]);
+          M(2 * el + a, 2 * el + b) += w * mx * N[a] * N[b];
         }
     }
   }
@@ -353,6 +367,27 @@ TEST(BladeModes, NormalisedOrthogonalClampedTipPositive) {
   }
 }
 
+// The message a table's parser throws for text ("" if it parses).
+template <class Table>
+std::string parse_error(const std::string& text, const std::string& name, double e) {
+  try {
+    Table::parse(text, name, e);
+  } catch (const rs::ConfigError& x) {
+    return x.what();
+  }
+  return "";
+}
+
+// Two blades with the same modes (a uniform table against no table): every frequency to 1e-12.
+void expect_same_frequencies(const BladeModes& a, const BladeModes& b) {
+  for (int j = 0; j < a.flap.count(); ++j)
+    EXPECT_NEAR(a.flap.frequency(j), b.flap.frequency(j), 1e-12 * a.flap.frequency(j));
+  for (int j = 0; j < a.lag.count(); ++j)
+    EXPECT_NEAR(a.lag.frequency(j), b.lag.frequency(j), 1e-12 * a.lag.frequency(j));
+  for (int j = 0; j < a.torsion.count(); ++j)
+    EXPECT_NEAR(a.torsion.frequency(j), b.torsion.frequency(j), 1e-12 * a.torsion.frequency(j));
+}
+
 // A spanwise stiffness distribution (blade.stiffness_table): the Ritz frequencies against the finite
 // elements above with the same EI(x), a stiff root (10x over the inner 0.2 R, the shape of
 // data/bo105_stiffness_estimate.csv) in flap and in lag.
@@ -384,22 +419,12 @@ TEST(StiffnessDistribution, AUniformTableIsTheUniformBlade) {
   const BladeModes a = compute_blade_modes(in);
   in.distribution = std::make_shared<const StiffnessDistribution>(
       StiffnessDistribution::parse("r_over_R,flap,lag,torsion\n0,3,3,3\n1,3,3,3\n", "t.csv", 0.05));
-  const BladeModes b = compute_blade_modes(in);
-  for (int j = 0; j < 3; ++j)
-    EXPECT_NEAR(a.flap.frequency(j), b.flap.frequency(j), 1e-12 * a.flap.frequency(j));
-  for (int j = 0; j < 2; ++j) EXPECT_NEAR(a.lag.frequency(j), b.lag.frequency(j), 1e-12 * a.lag.frequency(j));
-  for (int j = 0; j < 2; ++j)
-    EXPECT_NEAR(a.torsion.frequency(j), b.torsion.frequency(j), 1e-12 * a.torsion.frequency(j));
+  expect_same_frequencies(a, compute_blade_modes(in));
 }
 
 TEST(StiffnessDistribution, BadTablesNameTheLine) {
   auto error_of = [](const std::string& text, double e = 0.0) {
-    try {
-      StiffnessDistribution::parse(text, "t.csv", e);
-    } catch (const rs::ConfigError& x) {
-      return std::string(x.what());
-    }
-    return std::string();
+    return parse_error<StiffnessDistribution>(text, "t.csv", e);
   };
   const std::string h = "r_over_R,flap,lag,torsion\n";
   EXPECT_NE(error_of(h + "0,1,1,1\n0.5,1,1,1\n0.5,1,1,1\n1,1,1,1\n")
@@ -415,53 +440,6 @@ TEST(StiffnessDistribution, BadTablesNameTheLine) {
   EXPECT_NE(error_of("r_over_R,flap,lag\n0,1,1\n1,1,1\n").find("column 'torsion': missing from the header"),
             std::string::npos);
 }
-
-namespace {
-
-// The finite elements above with a mass per length m(x): int EI w''^2 + Om^2 T w'^2 - lag Om^2 m w^2
-// against int m w^2, the tension T(x) = int_x^L m (e + xi) dxi integrated here by its own quadrature
-// (not the table's exact integral). The torsion analogue: int GJ phi'^2 + Om^2 m k^2 phi^2 (propeller
-// moment, thin section) against int m k^2 phi^2, with linear elements.
-Eigen::VectorXd hermite_fem_mass(double e, double EI, const std::function<double(double)>& m, int elements,
-                                 bool lag) {
-  const double L = 1 - e, h = L / elements;
-  const int n = 2 * (elements + 1);
-  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n), M = Eigen::MatrixXd::Zero(n, n);
-  const Quadrature q = gauss_legendre(5, 0.0, 1.0);
-  const Quadrature fine = gauss_legendre(8, 0.0, 1.0);
-  auto tension = [&](double x) {
-    double T = 0.0;  // int_x^L m (e + xi) dxi, 200 panels of 8 points
-    const int panels = 200;
-    for (int p = 0; p < panels; ++p)
-      for (std::size_t k = 0; k < fine.x.size(); ++k) {
-        const double d = (L - x) / panels, xi = x + d * (p + fine.x[k]);
-        T += d * fine.w[k] * m(xi) * (e + xi);
-      }
-    return T;
-  };
-  for (int el = 0; el < elements; ++el)
-    for (std::size_t k = 0; k < q.x.size(); ++k) {
-      const double t = q.x[k], x = el * h + h * t, w = q.w[k] * h;
-      const double N[4] = {1 - 3 * t * t + 2 * t * t * t, h * (t - 2 * t * t + t * t * t),
-                           3 * t * t - 2 * t * t * t, h * (-t * t + t * t * t)};
-      const double N1[4] = {(-6 * t + 6 * t * t) / h, 1 - 4 * t + 3 * t * t, (6 * t - 6 * t * t) / h,
-                            -2 * t + 3 * t * t};
-      const double N2[4] = {(-6 + 12 * t) / (h * h), (-4 + 6 * t) / h, (6 - 12 * t) / (h * h),
-                            (-2 + 6 * t) / h};
-      const double T = tension(x), mx = m(x);
-      for (int a = 0; a < 4; ++a)
-        for (int b = 0; b < 4; ++b) {
-          K(2 * el + a, 2 * el + b) +=
-              w * (EI * N2[a] * N2[b] + T * N1[a] * N1[b] - (lag ? mx : 0.0) * N[a] * N[b]);
-          M(2 * el + a, 2 * el + b) += w * mx * N[a] * N[b];
-        }
-    }
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K.bottomRightCorner(n - 2, n - 2),
-                                                               M.bottomRightCorner(n - 2, n - 2));
-  return es.eigenvalues();
-}
-
-}  // namespace
 
 // A spanwise mass distribution (blade.mass_table): its scaling keeps the flap inertia about the hub,
 // its tension is the exact integral, and the Ritz frequencies match the finite elements with the same
@@ -489,8 +467,9 @@ TEST(MassDistribution, ScaledToTheFlapInertiaAndRitzMatchesFiniteElements) {
     in.flap_modes = in.lag_modes = 3;
     const BladeModes m = compute_blade_modes(in);
     auto mass = [&](double x) { return d->at(e + x); };
-    const Eigen::VectorXd flap = hermite_fem_mass(e, 0.004, mass, 100, false),
-                          lag = hermite_fem_mass(e, 0.004, mass, 100, true);
+    const auto EI = [](double) { return 0.004; };
+    const Eigen::VectorXd flap = hermite_fem(e, EI, 1.0, 100, false, mass),
+                          lag = hermite_fem(e, EI, 1.0, 100, true, mass);
     for (int j = 0; j < 3; ++j) {
       EXPECT_NEAR(m.flap.frequency(j), std::sqrt(flap[j]), 5e-3 * std::sqrt(flap[j])) << e << " flap " << j;
       EXPECT_NEAR(m.lag.frequency(j), std::sqrt(lag[j]), 5e-3 * std::sqrt(lag[j])) << e << " lag " << j;
@@ -521,22 +500,12 @@ TEST(MassDistribution, AUniformTableIsTheUniformBlade) {
       MassDistribution::parse("r_over_R,mass\n0,7\n1,7\n", "m.csv", 0.05));
   EXPECT_NEAR(in.mass->at(0.5), 1.0, 1e-14);
   EXPECT_NEAR(in.mass->total(), 0.95, 1e-14);
-  const BladeModes b = compute_blade_modes(in);
-  for (int j = 0; j < 3; ++j)
-    EXPECT_NEAR(a.flap.frequency(j), b.flap.frequency(j), 1e-12 * a.flap.frequency(j));
-  for (int j = 0; j < 2; ++j) EXPECT_NEAR(a.lag.frequency(j), b.lag.frequency(j), 1e-12 * a.lag.frequency(j));
-  for (int j = 0; j < 2; ++j)
-    EXPECT_NEAR(a.torsion.frequency(j), b.torsion.frequency(j), 1e-12 * a.torsion.frequency(j));
+  expect_same_frequencies(a, compute_blade_modes(in));
 }
 
 TEST(MassDistribution, BadTablesNameTheLine) {
   auto error_of = [](const std::string& text, double e = 0.0) {
-    try {
-      MassDistribution::parse(text, "m.csv", e);
-    } catch (const rs::ConfigError& x) {
-      return std::string(x.what());
-    }
-    return std::string();
+    return parse_error<MassDistribution>(text, "m.csv", e);
   };
   EXPECT_NE(error_of("r_over_R,mass\n0,1\n0.5,0\n1,1\n")
                 .find("m.csv:3: column 'mass': mass per length must be > 0"),
