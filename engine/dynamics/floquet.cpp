@@ -1,13 +1,18 @@
 #include "engine/dynamics/floquet.hpp"
 
+#include <oneapi/tbb/enumerable_thread_specific.h>
+#include <oneapi/tbb/task_arena.h>
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
 
 #include "engine/dynamics/cvode_solver.hpp"
+#include "engine/parallel_loop.hpp"
 
 namespace rs::dynamics {
 namespace {
@@ -36,32 +41,55 @@ FloquetResult floquet_analysis(const RotorModel& m, const inflow::InflowModel& i
   const int n = m.state_size(), nq = m.nq;
   if (static_cast<int>(y0.size()) != n)
     throw std::invalid_argument("floquet_analysis: state of the wrong size");
-  CoupledRhs rhs(m, inflow);
-  rhs.set_controls(c);
-  CvodeSolver cvode(
-      n, [&rhs](double t, const double* y, double* yd) { return rhs.derivatives(t, y, yd); }, opt.rtol,
-      opt.atol);
   FloquetResult res;
   res.states = n;
-  std::vector<double> y(n), plus(n);
-  auto revolution = [&](std::vector<double>& state) {
-    cvode.reinit(0.0, state.data());
-    for (int s = 0; s < opt.samples_per_rev; ++s)
-      if (!cvode.advance(kTwoPi * (s + 1) / opt.samples_per_rev, state.data()))
-        throw std::runtime_error("Floquet analysis: a perturbed revolution failed (" + cvode.error() + ")");
-    ++res.revolutions;
+  // The columns are independent: each is two revolutions from y0 +- h e_k by a CVODE started afresh
+  // (reinit), so the same bits whichever worker computes it, for any thread count. One right-hand side
+  // and one CVODE per worker thread; isolated, so a caller's other tasks do not run inside.
+  struct Worker {
+    CoupledRhs rhs;
+    CvodeSolver cvode;
+    std::vector<double> plus, minus;
+    Worker(const RotorModel& m, const inflow::InflowModel& inflow, const Controls& c, const FloquetOptions& o)
+        : rhs(m, inflow),
+          cvode(
+              m.state_size(),
+              [this](double t, const double* y, double* yd) { return rhs.derivatives(t, y, yd); }, o.rtol,
+              o.atol),
+          plus(m.state_size()),
+          minus(m.state_size()) {
+      rhs.set_controls(c);
+    }
   };
+  oneapi::tbb::enumerable_thread_specific<std::unique_ptr<Worker>> workers(
+      [&] { return std::make_unique<Worker>(m, inflow, c, opt); });
   Eigen::MatrixXd phi(n, n);
-  for (int k = 0; k < n; ++k) {
-    const double h = opt.perturbation * std::max(std::abs(y0[k]), kFloor);
-    plus = y0;
-    plus[k] += h;
-    revolution(plus);
-    y = y0;
-    y[k] -= h;
-    revolution(y);
-    for (int i = 0; i < n; ++i) phi(i, k) = (plus[i] - y[i]) / (2.0 * h);
-  }
+  std::vector<std::string> failures(n);
+  auto revolution = [&](Worker& w, std::vector<double>& state, int k) {
+    w.cvode.reinit(0.0, state.data());
+    for (int s = 0; s < opt.samples_per_rev; ++s)
+      if (!w.cvode.advance(kTwoPi * (s + 1) / opt.samples_per_rev, state.data())) {
+        failures[k] = w.cvode.error();
+        return false;
+      }
+    return true;
+  };
+  oneapi::tbb::this_task_arena::isolate([&] {
+    parallel_loop(0, n, [&](int k) {
+      Worker& w = *workers.local();
+      const double h = opt.perturbation * std::max(std::abs(y0[k]), kFloor);
+      w.plus = y0;
+      w.plus[k] += h;
+      w.minus = y0;
+      w.minus[k] -= h;
+      if (!revolution(w, w.plus, k) || !revolution(w, w.minus, k)) return;
+      for (int i = 0; i < n; ++i) phi(i, k) = (w.plus[i] - w.minus[i]) / (2.0 * h);
+    });
+  });
+  for (int k = 0; k < n; ++k)
+    if (!failures[k].empty())
+      throw std::runtime_error("Floquet analysis: a perturbed revolution failed (" + failures[k] + ")");
+  res.revolutions = 2L * n;
   const Eigen::EigenSolver<Eigen::MatrixXd> es(phi);
   if (es.info() != Eigen::Success) throw std::runtime_error("Floquet analysis: the eigenvalue solve failed");
   const Eigen::VectorXcd lambda = es.eigenvalues();

@@ -13,7 +13,8 @@
 //
 // Phi is built column by column by central differences of one-revolution integrations (2 n of them, n
 // the state size), at tolerances far below the perturbation so that each column is accurate to ~1e-5:
-// an opt-in analysis (`rotorsweep case --stability`), a few seconds for the default rotor.
+// an opt-in analysis (`rotorsweep case --stability`), a few seconds for the default rotor, the columns
+// in parallel in the caller's arena (isolated).
 #include <string>
 #include <vector>
 

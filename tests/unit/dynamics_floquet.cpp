@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <oneapi/tbb/task_arena.h>
+
 #include "engine/config/config_loader.hpp"
 #include "engine/dynamics/floquet.hpp"
 #include "engine/dynamics/rotor_inflow.hpp"
@@ -75,6 +77,32 @@ TEST(Floquet, VacuumModesWithAMassTableHaveTheRitzFrequencies) {
   const auto path = rs::test::scratch_path("mass.csv");
   std::ofstream(path) << "r_over_R,mass\n0,3\n0.2,3\n0.22,1\n0.9,1\n0.92,2\n1.0,2\n";
   check_vacuum({"blade.mass_table=" + path.string(), "blade.gauss_points=24"});
+}
+
+// The columns run in parallel, each from a fresh CVODE: one thread or two give the same bits (a
+// trimmed-like state in air, so that the section states take part).
+TEST(Floquet, OneThreadOrTwoGiveTheSameBits) {
+  const auto cfg = rs::load_case_config("", {"aero.stations=6", "flight.mu=0.2"});
+  const auto m = rs::dynamics::make_rotor_model(cfg);
+  auto inflow = rs::dynamics::make_rotor_inflow(m);
+  std::vector<double> s(static_cast<std::size_t>(inflow->state_size()), 0.005);
+  inflow->update({0.2, 0.05}, s.data());
+  rs::dynamics::Controls c;
+  c.theta0 = 0.14, c.theta1s = -0.06, c.alpha_R = 0.05, c.mu = 0.2;
+  rs::dynamics::CoupledRhs rhs(m, *inflow);
+  rhs.set_controls(c);
+  std::vector<double> y(m.state_size(), 0.0);
+  rhs.initial_state(0.0, y.data());
+  rs::dynamics::FloquetResult one, two;
+  oneapi::tbb::task_arena(1).execute([&] { one = rs::dynamics::floquet_analysis(m, *inflow, c, y); });
+  oneapi::tbb::task_arena(2).execute([&] { two = rs::dynamics::floquet_analysis(m, *inflow, c, y); });
+  ASSERT_EQ(one.modes.size(), two.modes.size());
+  EXPECT_EQ(one.largest_multiplier, two.largest_multiplier);
+  for (std::size_t k = 0; k < one.modes.size(); ++k) {
+    EXPECT_EQ(one.modes[k].multiplier, two.modes[k].multiplier) << k;
+    EXPECT_EQ(one.modes[k].frequency, two.modes[k].frequency) << k;
+    EXPECT_EQ(one.modes[k].mode, two.modes[k].mode) << k;
+  }
 }
 
 }  // namespace
