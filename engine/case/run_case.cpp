@@ -347,7 +347,6 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
     try {
       res.stability = dynamics::floquet_analysis(m, *inflow, controls_from(t, mu), y);
     } catch (const std::runtime_error& e) {
-      res.stability = {};
       res.stability_error = e.what();
     }
   }

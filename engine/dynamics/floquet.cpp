@@ -96,25 +96,19 @@ FloquetResult floquet_analysis(const RotorModel& m, const inflow::InflowModel& i
   const Eigen::MatrixXcd vec = es.eigenvectors();
 
   // Structural participation of mode j in eigenvector k: |q_j|^2 omega_j^2 + |qdot_j|^2 (twice the
-  // mode's energy per unit generalized mass), and the structural part's share of the whole
-  // (nondimensional) eigenvector.
+  // mode's energy per unit generalized mass), as a share of the eigenvector's structural part.
   std::vector<double> omega(nq);
   for (int j = 0; j < nq; ++j) omega[j] = mode_frequency(m, j);
   Eigen::MatrixXd share(nq, n);
-  Eigen::VectorXd structural(n);  // selects among eigenvectors: section states respond to the modes too
   for (int k = 0; k < n; ++k) {
-    double s = 0.0, total = 0.0;
-    for (int i = 0; i < n; ++i) total += std::norm(vec(i, k));
+    double s = 0.0;
     for (int j = 0; j < nq; ++j) {
       share(j, k) = std::norm(vec(j, k)) * omega[j] * omega[j] + std::norm(vec(nq + j, k));
       s += share(j, k);
     }
-    double q_part = 0.0;
-    for (int i = 0; i < 2 * nq; ++i) q_part += std::norm(vec(i, k));
     if (s > 0.0) share.col(k) /= s;
-    structural[k] = total > 0.0 ? q_part / total : 0.0;
   }
-  // Every eigenvalue of one of each conjugate pair above kSmallest, largest first, labelled with the
+  // Every eigenvalue of one of each conjugate pair above opt.smallest, largest first, labelled with the
   // blade mode that dominates its eigenvector's structural part; its frequency is the alias nearest that
   // mode's rotating frequency (a real multiplier: 0 or 1/2 + an integer).
   int kmax = 0;
@@ -148,7 +142,6 @@ FloquetResult floquet_analysis(const RotorModel& m, const inflow::InflowModel& i
     f.damping = freq > 0.0 || eta.real() != 0.0 ? f.decay / std::hypot(eta.real(), freq) : 0.0;
     f.multiplier = std::abs(lambda[k]);
     f.participation = share(j, k);
-    f.structural = structural[k];
     res.modes.push_back(f);
   }
   res.largest_mode = res.modes.empty() ? "" : res.modes.front().mode;

@@ -32,7 +32,6 @@ struct FloquetMode {
   double decay = 0.0;          // -Re(eta), 1/rev: e-folding of the perturbation per radian of azimuth
   double multiplier = 0.0;     // |lambda|: growth of the perturbation per revolution
   double participation = 0.0;  // that mode's share of the eigenvector's structural part (energy)
-  double structural = 0.0;     // the blade modes' share of the whole (nondimensional) eigenvector
 };
 
 struct FloquetResult {
