@@ -288,9 +288,10 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
                        std::to_string(g.change) +
                        " R (RMS) > wake.tolerance = " + std::to_string(cfg.wake.tolerance) + " after " +
                        std::to_string(g.iterations) +
-                       " relaxations (wake.max_iterations); a geometry that cycles at this "
-                       "wake.azimuth_step_deg may converge at a finer one (README, \"Resolution\": "
-                       "mu = 0.15 cycles at 10 deg and converges at 5 deg)";
+                       " relaxations (wake.max_iterations); a geometry that cycles may converge "
+                       "with wake.geometry = \"time_marching\" or at a finer wake.azimuth_step_deg "
+                       "(README, \"Free wake: time marching\": mu = 0.15 cycles with the relaxation "
+                       "at 10 deg and converges marched, or relaxed at 5 deg)";
         break;
       }
     }

@@ -11,6 +11,7 @@ namespace rs {
 enum class TrimMode { propulsive, windtunnel };
 enum class InflowModel { uniform, linear, free_wake };
 enum class WakeCore { vatistas, scully };
+enum class WakeGeometry { relaxation, time_marching };
 enum class IndicialSet { leishman_nguyen, jones };
 enum class ActuatorKind { none, afc, microflap };
 enum class ActuationSignal { square, harmonic };
@@ -99,7 +100,8 @@ struct WakeConfig {
   double eddy_viscosity_factor = 50;     // delta of the Squire core growth, E
   double kinematic_viscosity = 1.46e-5;  // m^2/s (ISA sea level), E
   double sheet_core_chords = 1.0;        // core of the near-wake sheet, root and bound vortices / c, E
-  double relaxation = 0.75;              // omega of the geometry relaxation
+  WakeGeometry geometry = WakeGeometry::relaxation;  // how each geometry update is solved
+  double relaxation = 0.75;                          // omega of the geometry relaxation
   double tolerance = 1e-3;  // RMS change of the tip-vortex markers over the disk per relaxation, / R
   int max_iterations = 60;  // geometry relaxations (each followed by a periodic solve)
   double structure_tolerance = 2e-3;  // with dual-peak steps: structure held below this change, / R

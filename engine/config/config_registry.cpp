@@ -13,6 +13,7 @@ namespace {
 constexpr std::array<std::string_view, 2> kTrimNames{"propulsive", "windtunnel"};
 constexpr std::array<std::string_view, 3> kInflowNames{"uniform", "linear", "free_wake"};
 constexpr std::array<std::string_view, 2> kWakeCoreNames{"vatistas", "scully"};
+constexpr std::array<std::string_view, 2> kWakeGeometryNames{"relaxation", "time_marching"};
 constexpr std::array<std::string_view, 2> kIndicialNames{"leishman_nguyen", "jones"};
 constexpr std::array<std::string_view, 3> kActuatorNames{"none", "afc", "microflap"};
 constexpr std::array<std::string_view, 2> kSignalNames{"square", "harmonic"};
@@ -28,6 +29,8 @@ constexpr std::span<const std::string_view> enum_names() {
     return kInflowNames;
   } else if constexpr (std::is_same_v<E, WakeCore>) {
     return kWakeCoreNames;
+  } else if constexpr (std::is_same_v<E, WakeGeometry>) {
+    return kWakeGeometryNames;
   } else if constexpr (std::is_same_v<E, IndicialSet>) {
     return kIndicialNames;
   } else if constexpr (std::is_same_v<E, ActuatorKind>) {
@@ -266,6 +269,7 @@ std::vector<KeyInfo> build_registry() {
       RS_KEY(real, wake, eddy_viscosity_factor, "1", {in(0), in(10000)}, "E", "Squire's eddy-viscosity factor delta of the core growth r_c^2 = r_c0^2 + 4 alpha delta nu t (alpha = 1.25643); default is an estimate"),
       RS_KEY(real, wake, kinematic_viscosity, "m^2/s", {ex(0), in(1e-2)}, "E", "Kinematic viscosity of air nu in the core growth (ISA sea level); default is an estimate"),
       RS_KEY(real, wake, sheet_core_chords, "1", {ex(0), in(10)}, "E", "Core radius / c of the near-wake sheet, the root vortex and the bound vortices (diffuse vorticity); default is an estimate"),
+      RS_KEY(choice, wake, geometry, "", "How each geometry update between periodic solves is computed: relaxation (Bagai & Leishman's five-point scheme for the periodic geometry, seed 4.32) or time_marching (one revolution of the time-accurate wake, Heun's predictor-corrector along the markers' paths, from the current geometry). The same periodic wake by another scheme (mu = 0.2 - 0.35: J within 5 - 9 %); it converges at mu = 0.15, where the relaxation cycles at 10 deg (README, \"Free wake: time marching\"). wake.relaxation blends either"),
       RS_KEY(real, wake, relaxation, "1", {ex(0), in(1)}, "", "Relaxation factor omega of the geometry: X <- X + omega (X_new - X). The converged answer does not depend on it (0.5 and 0.75 agree to 0.4 % on the 4/rev loads at wake.tolerance = 2e-4 R, mu = 0.2); at the default tolerance 0.75 converges in 10 - 13 relaxations at mu = 0.2 - 0.35 (0.5: 19 - 24)"),
       RS_KEY(real, wake, tolerance, "R", {ex(0), in(1)}, "", "Geometry converged when the RMS change of the tip-vortex markers in one relaxation is below this"),
       RS_KEY(integer, wake, max_iterations, "1", {in(1), in(500)}, "", "Geometry relaxations before the case fails (each followed by a periodic solve at the new geometry)"),

@@ -13,6 +13,7 @@
 #include "engine/inflow/momentum.hpp"
 #include "engine/inflow/update_checks.hpp"
 #include "engine/inflow/wake_lattice.hpp"
+#include "engine/inflow/wake_marching.hpp"
 #include "engine/parallel_loop.hpp"
 
 namespace rs::inflow {
@@ -354,22 +355,8 @@ WakeShape FreeWakeInflow::current_shape() const {
           edge_height_};
 }
 
-GeometryStep FreeWakeInflow::relax_geometry(const FlightState& flight) {
-  if (!built_) throw std::logic_error("free wake: relax_geometry before the first update");
-  set_flight(flight);
-  // The circulation and blade positions the geometry is built from are relaxed like the markers:
-  // where the circulation has a broad maximum, its peak station and so the release radius (the
-  // trailed centroid) can jump between trims, and a release point that jumps moves the whole vortex.
-  for (std::size_t n = 0; n < geo_state_.size(); ++n) geo_state_[n] += omega_ * (state_[n] - geo_state_[n]);
-  // The trailed structure follows the circulation; with the outboard envelope it does so
-  // continuously, except for the single or dual peak choice. So where a step is dual, the structure
-  // is held once a relaxation changes the geometry by less than wake.structure_tolerance (or after
-  // wake.structure_iterations relaxations), and only the blade heights follow.
-  if (!structure_held_ && iterations_ < setup_.wake.structure_iterations)
-    rebuild_structure();
-  else
-    rebuild_heights();
-  descent_ = std::max(0.0, lambda_i_mean_);
+void FreeWakeInflow::relaxed_geometry(std::vector<double>& nx, std::vector<double>& ny,
+                                      std::vector<double>& nz) const {
   const int J = grid_.J, K = grid_.K;
   const std::size_t nm = static_cast<std::size_t>(J) * (K + 1);
   std::vector<double> ux(nm), uy(nm), uz(nm);
@@ -390,7 +377,7 @@ GeometryStep FreeWakeInflow::relax_geometry(const FlightState& flight) {
   });
   // March in age (Bagai & Leishman's five-point central difference, dX/dpsi + dX/dphi = V at the cell
   // centre): X(j, k) = X(j - 1, k - 1) + h (V(j, k) + V(j - 1, k) + V(j, k - 1) + V(j - 1, k - 1)) / 4.
-  std::vector<double> nx(nm), ny(nm), nz(nm);
+  nx.resize(nm), ny.resize(nm), nz.resize(nm);
   const double h = grid_.step;
   for (int j = 0; j < J; ++j) {
     const std::size_t o = static_cast<std::size_t>(j) * (K + 1);
@@ -404,6 +391,40 @@ GeometryStep FreeWakeInflow::relax_geometry(const FlightState& flight) {
       ny[a] = ny[b - 1] + 0.25 * h * (uy[a] + uy[b] + uy[a - 1] + uy[b - 1]);
       nz[a] = nz[b - 1] + 0.25 * h * (uz[a] + uz[b] + uz[a - 1] + uz[b - 1]);
     }
+}
+
+void FreeWakeInflow::march_geometry(std::vector<double>& nx, std::vector<double>& ny,
+                                    std::vector<double>& nz) const {
+  nx = mx_, ny = my_, nz = mz_;
+  WakeShape shape = current_shape();
+  shape.mx = nx, shape.my = ny, shape.mz = nz;
+  march_tip_vortices(shape,
+                     std::span<const double>(state_).first(static_cast<std::size_t>(grid_.J) * grid_.M),
+                     kernel_core(setup_.wake.core), nx, ny, nz);
+}
+
+GeometryStep FreeWakeInflow::relax_geometry(const FlightState& flight) {
+  if (!built_) throw std::logic_error("free wake: relax_geometry before the first update");
+  set_flight(flight);
+  // The circulation and blade positions the geometry is built from are relaxed like the markers:
+  // where the circulation has a broad maximum, its peak station and so the release radius (the
+  // trailed centroid) can jump between trims, and a release point that jumps moves the whole vortex.
+  for (std::size_t n = 0; n < geo_state_.size(); ++n) geo_state_[n] += omega_ * (state_[n] - geo_state_[n]);
+  // The trailed structure follows the circulation; with the outboard envelope it does so
+  // continuously, except for the single or dual peak choice. So where a step is dual, the structure
+  // is held once a relaxation changes the geometry by less than wake.structure_tolerance (or after
+  // wake.structure_iterations relaxations), and only the blade heights follow.
+  if (!structure_held_ && iterations_ < setup_.wake.structure_iterations)
+    rebuild_structure();
+  else
+    rebuild_heights();
+  descent_ = std::max(0.0, lambda_i_mean_);
+  const int J = grid_.J, K = grid_.K;
+  std::vector<double> nx, ny, nz;
+  if (setup_.wake.geometry == WakeGeometry::time_marching)
+    march_geometry(nx, ny, nz);
+  else
+    relaxed_geometry(nx, ny, nz);
   // The convergence measure covers the markers of the first wake revolution that are over the disk
   // (within 1.25 R of the shaft): the part of the wake that passes the blades. The older far wake
   // downstream keeps rolling up without a fixed point in forward flight and hardly reaches the disk.

@@ -95,6 +95,10 @@ class FreeWakeInflow final : public InflowModel {
   void rebuild_heights();
   void rebuild_edge_heights();
   void initial_geometry();
+  // The geometry the next relaxation moves towards: Bagai & Leishman's five-point scheme, or one
+  // revolution of time marching (wake.geometry, wake_marching.hpp).
+  void relaxed_geometry(std::vector<double>& nx, std::vector<double>& ny, std::vector<double>& nz) const;
+  void march_geometry(std::vector<double>& nx, std::vector<double>& ny, std::vector<double>& nz) const;
   void rebuild_influence();
   void apply_influence();
   void fit_fourier();

@@ -170,6 +170,32 @@ for v in ds.data_vars:
 PY
 }
 
+# wake.geometry = "time_marching" (README, "Free wake: time marching"). At mu = 0.30 it solves the
+# same periodic wake as the relaxation by another scheme: reference, the relaxed case above (an
+# independent discretisation of seed 4.32). Measured: J 3.28e-6 against 3.46e-6 (5 %), the 12
+# harmonics 3.5 % of |z| apart. At mu = 0.15, where the relaxation cycles at 10 deg (exit 3 after 60
+# relaxations, 29 s), the marched wake converges (12 relaxations, ~3 s).
+"$BIN" case --set flight.mu=0.3 --set inflow.model=free_wake --set wake.geometry=time_marching --json \
+  >"$TMP/march30.json" 2>"$TMP/errm" || fail "marched free wake at mu = 0.3 exited $?: $(tail -3 "$TMP/errm")"
+"$BIN" case --set flight.mu=0.15 --set inflow.model=free_wake --set wake.geometry=time_marching --json \
+  >"$TMP/march15.json" 2>"$TMP/errm" || fail "marched free wake at mu = 0.15 exited $?: $(tail -3 "$TMP/errm")"
+$PY - "$TMP/case.json" "$TMP/march30.json" "$TMP/march15.json" <<'PY' || fail "marched free wake"
+import json, math, sys
+relaxed, marched, low = (json.load(open(f)) for f in sys.argv[1:4])
+for d in (marched, low):
+    assert d["converged"], d["reason"]
+    assert d["inflow"]["wake"]["last_change_over_R"] < d["inflow"]["wake"]["tolerance_over_R"]
+za, zb = relaxed["hub"]["harmonics_nd"], marched["hub"]["harmonics_nd"]
+norm = math.sqrt(sum(x * x for x in za))
+dz = math.sqrt(sum((x - y) ** 2 for x, y in zip(za, zb)))
+assert dz < 0.15 * norm, ("|dz|/|z|", dz / norm)
+Ja, Jb = relaxed["hub"]["vibration_objective_nd"], marched["hub"]["vibration_objective_nd"]
+assert abs(Jb / Ja - 1) < 0.15, ("J", Ja, Jb)
+# The disk-mean inflow: the same flight condition, so the same momentum balance (measured 0.1 %).
+la, lb = relaxed["inflow"]["lambda_mean"], marched["inflow"]["lambda_mean"]
+assert abs(lb / la - 1) < 0.01, ("lambda", la, lb)
+PY
+
 if $PY -c "import matplotlib" 2>/dev/null; then
   $PY "$SRC/scripts/plot_wake.py" "$TMP/wake.csv" "$TMP/inflow.csv" -o "$TMP/fw" >/dev/null \
     || fail "plot_wake.py exited $?"
