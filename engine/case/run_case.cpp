@@ -287,11 +287,15 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
         wake_failure = "the free wake did not converge: its last relaxation moved the tip vortices by " +
                        std::to_string(g.change) +
                        " R (RMS) > wake.tolerance = " + std::to_string(cfg.wake.tolerance) + " after " +
-                       std::to_string(g.iterations) +
-                       " relaxations (wake.max_iterations); a geometry that cycles may converge "
-                       "with wake.geometry = \"time_marching\" or at a finer wake.azimuth_step_deg "
-                       "(README, \"Free wake: time marching\": mu = 0.15 cycles with the relaxation "
-                       "at 10 deg and converges marched, or relaxed at 5 deg)";
+                       std::to_string(g.iterations) + " relaxations (wake.max_iterations); " +
+                       (cfg.wake.geometry == WakeGeometry::relaxation
+                            ? "a geometry that cycles may converge with wake.geometry = "
+                              "\"time_marching\" or at a finer wake.azimuth_step_deg (README, "
+                              "\"Free wake: time marching\": mu = 0.15 cycles relaxed at 10 deg and "
+                              "converges marched, or relaxed at 5 deg)"
+                            : "marched, mu <= 0.10 and hover cycle at the default cores; larger "
+                              "tip cores (wake.core_radius_chords = 2) converge at mu = 0.10 (README, "
+                              "\"Free wake: time marching\")");
         break;
       }
     }
