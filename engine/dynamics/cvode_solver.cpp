@@ -75,6 +75,14 @@ bool CvodeSolver::advance(double tout, double* y) {
   return true;
 }
 
+double CvodeSolver::reached(double* y) const {
+  // On CV_TOO_MUCH_WORK and the other step failures, CVODE leaves yout (y_) at its last internal step.
+  double t = t_;
+  CVodeGetCurrentTime(mem_, &t);
+  std::copy(N_VGetArrayPointer(y_), N_VGetArrayPointer(y_) + n_, y);
+  return t;
+}
+
 long CvodeSolver::steps() const {
   long s = 0;
   CVodeGetNumSteps(mem_, &s);

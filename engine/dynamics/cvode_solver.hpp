@@ -40,6 +40,9 @@ class CvodeSolver {
   // Counters for diagnostics: steps, error-test failures, nonlinear-solver failures, last order and step.
   std::string statistics() const;
   const std::string& error() const { return error_; }
+  // After a failed advance: the time CVODE's last internal step reached and the state there (for a
+  // diagnosis of why it failed; the caller's y still holds the last sample that succeeded).
+  double reached(double* y) const;
   int size() const { return n_; }
 
  private:

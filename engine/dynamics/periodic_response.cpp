@@ -1,6 +1,7 @@
 #include "engine/dynamics/periodic_response.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -56,10 +57,14 @@ PeriodicResult PeriodicSolver::solve(const Controls& controls, std::vector<doubl
     m_.modes.torsion.eval(j, m_.length, ptip[m_.nw + m_.nv + j], f1, f2);
   }
   ResponseGrowth growth;
+  auto tip_motion = [&](const std::vector<double>& x) {
+    std::array<double, 3> t{0.0, 0.0, 0.0};  // twist, flap, lag
+    for (int j = 0; j < nq; ++j) t[0] += ptip[j] * x[j], t[1] += tip[j] * x[j], t[2] += vtip[j] * x[j];
+    return t;
+  };
   auto sample_growth = [&] {
-    double w = 0.0, v = 0.0, p = 0.0;
-    for (int j = 0; j < nq; ++j) w += tip[j] * y[j], v += vtip[j] * y[j], p += ptip[j] * y[j];
-    growth.sample(p, w, v);
+    const auto t = tip_motion(y);
+    growth.sample(t[0], t[1], t[2]);
   };
   std::vector<double> wtip(n);
   if (map) {
@@ -150,6 +155,12 @@ PeriodicResult PeriodicSolver::solve(const Controls& controls, std::vector<doubl
     if (finite) sample_growth();
     if (!ok || !finite) {
       res.message = !ok ? cvode_.error() : "the blade response diverged (non-finite state)";
+      if (!ok) {
+        std::vector<double> at(y.size());
+        const double t = cvode_.reached(at.data());
+        const auto m = tip_motion(at);
+        growth.failed_at(t, m[0], m[1], m[2]);
+      }
       if (const std::string why = growth.diagnosis(); !why.empty()) res.message += "; " + why;
       break;
     }

@@ -1,6 +1,7 @@
 // A failed periodic response says whether the blade's motion grew before it (response_growth.hpp):
 // a motion that grows past its limits by more than the growth factor is reported with its numbers, a
-// bounded one (however large) or a decaying one is not. References: the samples fed in.
+// bounded one (however large) or a decaying one is not; so is the state where the integrator stopped
+// when it is beyond the limits. References: the samples fed in.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -53,6 +54,24 @@ TEST(ResponseGrowth, FlapAndLagGrowthAreReportedToo) {
             std::string::npos)
       << d;
   EXPECT_NE(d.find("tip lag deflection grew from 0.02 R"), std::string::npos) << d;
+}
+
+TEST(ResponseGrowth, AMotionThatDivergesWithinOneRevolutionIsReportedWhereItStopped) {
+  // The first revolution's samples reach 3 deg; the integrator stops at psi = 250 deg with 2,850 deg
+  // of twist (the size the marched free wake's mu = 0.10 case reached: README).
+  ResponseGrowth r = revolutions(1, 3.0 * kDeg, 1.0);
+  r.failed_at(250.0 * kDeg, 2850.0 * kDeg, 0.02, 0.005);
+  const std::string d = r.diagnosis();
+  EXPECT_NE(d.find("the elastic tip twist was 2.85e+03 deg where the integration stopped (psi = 250 deg of "
+                   "revolution 1)"),
+            std::string::npos)
+      << d;
+  EXPECT_NE(d.find("unstable"), std::string::npos) << d;
+  EXPECT_EQ(d.find("flap"), std::string::npos) << d;
+  // A failure with the motion still small is the solver's, not the blade's: not reported.
+  ResponseGrowth quiet = revolutions(1, 3.0 * kDeg, 1.0);
+  quiet.failed_at(1.0, 4.0 * kDeg, 0.02, 0.005);
+  EXPECT_EQ(quiet.diagnosis(), "");
 }
 
 }  // namespace
