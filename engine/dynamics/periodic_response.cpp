@@ -159,7 +159,14 @@ PeriodicResult PeriodicSolver::solve(const Controls& controls, std::vector<doubl
         std::vector<double> at(y.size());
         const double t = cvode_.reached(at.data());
         const auto m = tip_motion(at);
-        growth.failed_at(t, m[0], m[1], m[2]);
+        // The induced velocity the blade saw there: a periodic iteration whose circulation-inflow
+        // loop diverged drives any blade off, and then the blade is not what is unstable.
+        std::vector<double> q(6 * static_cast<std::size_t>(na));
+        double* b = q.data();
+        inflow_.induced(t, stations, {b, b + na, b + 2 * na, b + 3 * na, b + 4 * na, b + 5 * na});
+        double inflow_max = 0.0;
+        for (int i = 0; i < na; ++i) inflow_max = std::max(inflow_max, std::abs(b[i]));
+        growth.failed_at(t, m[0], m[1], m[2], inflow_max);
       }
       if (const std::string why = growth.diagnosis(); !why.empty()) res.message += "; " + why;
       break;

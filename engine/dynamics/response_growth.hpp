@@ -4,12 +4,13 @@
 // solver problem unless the growth is shown: the largest elastic tip twist, flap and lag deflection
 // of every revolution are kept, and a failure whose last revolution is several times its first and
 // beyond a plausible size says so; so does the state where the integrator stopped, for a motion
-// that diverges within one revolution (at mu = 0.10 with the free wake marched, the twist reaches
-// thousands of degrees within the first revolution of a response: README, "Free wake: time
-// marching"). Measured (README, "Which estimates matter"): a soft torsion mode
-// with dynamic stall on, k_m/c = 0.205 and C_m0 = -0.017 at mu = 0.30, twists the tip by over 100 deg
-// in its second revolution, from the rest state or from a quasi-static one; with stall off it
-// converges.
+// that diverges within one revolution, and the induced velocity the blade saw there: at mu = 0.10
+// with the free wake marched, the twist reaches thousands of degrees within the first revolution of
+// a response, at an induced velocity of 5 Omega R, the circulation-inflow loop of the periodic
+// iteration having diverged (README, "Free wake: time marching"). Measured (README, "Which estimates
+// matter"): a soft torsion mode with dynamic stall on, k_m/c = 0.205 and C_m0 = -0.017 at mu = 0.30, twists
+// the tip by over 100 deg in its second revolution, from the rest state or from a quasi-static one; with
+// stall off it converges.
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -36,11 +37,16 @@ class ResponseGrowth {
   }
   // The state where the integration stopped (CvodeSolver::reached), at azimuth psi (rad) of the
   // current revolution: a motion that diverges within one revolution shows only there.
-  void failed_at(double psi, double twist, double flap, double lag) {
+  // inflow: the largest |lambda_i| at the blade there (by Omega R).
+  void failed_at(double psi, double twist, double flap, double lag, double inflow = 0.0) {
     failure_ = {std::abs(twist) * 180.0 / 3.141592653589793, std::abs(flap), std::abs(lag)};
     failure_psi_deg_ = psi * 180.0 / 3.141592653589793;
+    failure_inflow_ = inflow;
     failed_ = true;
   }
+  // An induced velocity above this (by Omega R) is no rotor's: hover's is ~0.05, the closest
+  // blade-vortex passes of the free wake give < 0.2.
+  static constexpr double kInflow = 0.5;
   // "" when the motion did not grow; else what grew, from when to when.
   std::string diagnosis() const {
     static constexpr const char* what[3] = {"elastic tip twist", "tip flap deflection", "tip lag deflection"};
@@ -78,6 +84,15 @@ class ResponseGrowth {
         out += (out.empty() ? "" : "; ") + at + buf;
       }
     }
+    if (failed_ && failure_inflow_ > kInflow) {
+      char buf[320];
+      std::snprintf(buf, sizeof buf,
+                    "%sthe induced velocity at the blade was %.3g Omega R where the integration stopped "
+                    "(psi = %.0f deg): the circulation-inflow loop of the periodic iteration diverged, and "
+                    "the blade with it",
+                    out.empty() ? "" : "; ", failure_inflow_, failure_psi_deg_);
+      return out + buf;
+    }
     if (out.empty()) return "";
     return out +
            ": the blade's response is unstable here (an aeroelastic instability of the model at these "
@@ -89,7 +104,7 @@ class ResponseGrowth {
   std::array<double, 3> first_{};           // the first sample (the response's start)
   bool started_ = false;
   std::array<double, 3> failure_{};  // where the integration stopped, if it failed
-  double failure_psi_deg_ = 0.0;
+  double failure_psi_deg_ = 0.0, failure_inflow_ = 0.0;
   bool failed_ = false;
 };
 

@@ -68,6 +68,13 @@ TEST(ResponseGrowth, AMotionThatDivergesWithinOneRevolutionIsReportedWhereItStop
       << d;
   EXPECT_NE(d.find("unstable"), std::string::npos) << d;
   EXPECT_EQ(d.find("flap"), std::string::npos) << d;
+  // With an induced velocity no rotor has, the inflow's iteration diverged: said instead.
+  ResponseGrowth driven = revolutions(1, 3.0 * kDeg, 1.0);
+  driven.failed_at(250.0 * kDeg, 2850.0 * kDeg, 0.02, 0.005, 90.0);
+  const std::string dd = driven.diagnosis();
+  EXPECT_NE(dd.find("the induced velocity at the blade was 90 Omega R"), std::string::npos) << dd;
+  EXPECT_NE(dd.find("circulation-inflow loop of the periodic iteration diverged"), std::string::npos) << dd;
+  EXPECT_EQ(dd.find("unstable"), std::string::npos) << dd;
   // A failure with the motion still small is the solver's, not the blade's: not reported.
   ResponseGrowth quiet = revolutions(1, 3.0 * kDeg, 1.0);
   quiet.failed_at(1.0, 4.0 * kDeg, 0.02, 0.005);
