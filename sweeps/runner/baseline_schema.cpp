@@ -135,6 +135,27 @@ cube::Schema baseline_schema(const sweep::Plan& plan) {
     add_case_variable(s, "wake_miss_r", {}, "R", "free wake: station radius of the closest approach, by R",
                       T::f64);
   }
+  if (plan.spec.stability) {
+    // Floquet stability of every case's periodic response (engine/dynamics/floquet.hpp, README
+    // "Stability"); NaN and "" for a case without one (failed, or its analysis failed: floquet_error).
+    using T = cube::Variable::Type;
+    add_case_variable(s, "floquet_largest_multiplier", {}, "1",
+                      "Floquet: largest |multiplier| over one revolution, inflow frozen (> 1: unstable)",
+                      T::f64);
+    add_case_variable(s, "floquet_largest_mode", {}, "",
+                      "Floquet: blade mode dominating the largest multiplier's eigenvector (aero: section "
+                      "states)",
+                      T::str);
+    add_case_variable(s, "floquet_least_damped_mode", {}, "",
+                      "Floquet: the blade mode with the least damping ratio (flap 1, lag 1, torsion 1, ...)",
+                      T::str);
+    add_case_variable(s, "floquet_least_damping_ratio", {}, "1",
+                      "Floquet: damping ratio of the least damped blade mode (negative: unstable)", T::f64);
+    add_case_variable(s, "floquet_least_damped_frequency", {}, "1/rev",
+                      "Floquet: frequency of the least damped blade mode, per revolution", T::f64);
+    add_case_variable(s, "floquet_error", {}, "",
+                      "Floquet: why the analysis of a converged case did not finish", T::str);
+  }
   s.attributes.push_back(
       {"trim_variable_note", "theta0 is the collective at 0.75 R; all trim angles in degrees"});
   return s;
@@ -204,6 +225,19 @@ CaseRecord baseline_record(const sweep::Plan& plan, const sweep::CasePoint& p, i
     rec.numeric.push_back({"wake_miss_distance", {wv(r ? r->wake_miss_distance_m : 0)}});
     rec.numeric.push_back({"wake_miss_psi", {wv(r ? r->wake.miss_psi * 180.0 / std::numbers::pi : 0)}});
     rec.numeric.push_back({"wake_miss_r", {wv(r ? r->wake.miss_r : 0)}});
+  }
+  if (plan.spec.stability) {
+    const bool f = ok && r->stability.states > 0;
+    const dynamics::FloquetMode* least = nullptr;
+    if (f)
+      for (const auto& m : r->stability.modes)
+        if (m.mode != "aero" && (!least || m.damping < least->damping)) least = &m;
+    rec.numeric.push_back({"floquet_largest_multiplier", {f ? r->stability.largest_multiplier : nan}});
+    rec.strings.push_back({"floquet_largest_mode", f ? r->stability.largest_mode : std::string{}});
+    rec.strings.push_back({"floquet_least_damped_mode", least ? least->mode : std::string{}});
+    rec.numeric.push_back({"floquet_least_damping_ratio", {least ? least->damping : nan}});
+    rec.numeric.push_back({"floquet_least_damped_frequency", {least ? least->frequency : nan}});
+    rec.strings.push_back({"floquet_error", ok && r ? r->stability_error : std::string{}});
   }
   rec.numeric.push_back({"revolutions", {r ? static_cast<double>(r->revolutions) : 0.0}});
   rec.numeric.push_back({"wall_time_s", {wall_time_s}});

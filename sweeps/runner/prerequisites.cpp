@@ -38,6 +38,7 @@ void compute_prerequisite(const sweep::Plan& plan, Prerequisite& p, int retry,
   p.config = sweep::resolve_prerequisite(plan, sweep::point(plan, *p.first));
   CaseOptions opt;
   opt.tables = tables;
+  opt.stability = plan.spec.stability;
   if (!p.config.ok)
     p.error = p.config.error;
   else
@@ -61,6 +62,7 @@ Outcome compute_case(const sweep::Plan& plan, std::size_t case_id, const std::sh
   if (open_loop) o.actuation = actuation_text(cfg.config.actuator);
   CaseOptions opt;
   opt.tables = tables;
+  opt.stability = plan.spec.stability;
   if (!p->shared) {
     o.start = kStartDefaultGuess;
   } else if (sweep::is_own_prerequisite(plan, o.point)) {
@@ -98,6 +100,7 @@ Outcome compute_case(const sweep::Plan& plan, std::size_t case_id, const std::sh
     const std::string first = error;
     CaseOptions fresh;
     fresh.tables = tables;
+    fresh.stability = plan.spec.stability;
     o.result = attempt(cfg.config, fresh, retry, error);
     o.start = kStartDefaultGuess;
     o.note = "started from the default guess: from its prerequisite (" +

@@ -41,6 +41,7 @@ std::string canonical_text(const Plan& plan) {
   out << "rotorsweep " << rs::kVersion << "\n";
   out << "study " << to_string(s.study) << "\n";
   if (s.study == Study::open_loop) out << "retrim " << (s.retrim ? 1 : 0) << "\n";
+  if (s.stability) out << "stability 1\n";  // written only when on: the cubes before it keep their identity
   out << "sampling " << to_string(s.sampling);
   if (s.sampling == Sampling::lhs) out << " samples " << s.samples << " seed " << s.seed;
   if (s.sampling == Sampling::sobol) {
@@ -298,6 +299,10 @@ PlanEstimate estimate(const Plan& plan, int threads) {
           (plan.base.control.max_updates / 2.0 + 1.0) * kSecondsPerHeldCase + kSecondsPerTrimmedCase;
       break;
   }
+  if (plan.spec.stability) {  // every case, a prerequisite that is a case too
+    e.seconds_per_case += kSecondsPerStability;
+    e.seconds_per_dependent_case += kSecondsPerStability;
+  }
   if (plan.spec.study == Study::closed_loop)  // each prerequisite identifies T too
     e.seconds_per_case += static_cast<double>(sensitivity_runs(plan.base)) * kSecondsPerHeldCase;
   e.core_seconds = e.seconds_per_case * static_cast<double>(e.trims) +
@@ -335,6 +340,7 @@ std::string describe_plan(const Plan& plan) {
         << "-difference runs at that trim, step " << format_double(plan.base.control.fd_step) << ")";
   else
     out << " (one trimmed case per point)";
+  if (s.stability) out << "; Floquet stability of every case (inflow frozen)";
   out << "\n";
   out << "sampling: " << to_string(s.sampling);
   if (s.method_name != to_string(s.sampling)) out << " (as " << s.method_name << ")";

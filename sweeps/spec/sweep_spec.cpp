@@ -654,7 +654,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
   spec.name = std::filesystem::path(path).stem().string();
   spec.study_name = "baseline";
   if (sweep) {
-    check_keys(*sweep, "sweep", {"name", "study", "output", "threads", "retrim"}, problems);
+    check_keys(*sweep, "sweep", {"name", "study", "output", "threads", "retrim", "stability"}, problems);
     if (const auto* s = typed<std::string>(*sweep, "sweep", "name", "a string", problems))
       spec.name = s->get();
     if (const auto* s = typed<std::string>(*sweep, "sweep", "output", "a string", problems))
@@ -681,6 +681,13 @@ SweepSpec load_sweep_spec(const std::string& path) {
         problems.add(b->source(),
                      "sweep.retrim belongs to study = \"open_loop\" (it re-trims actuated cases)");
       spec.retrim = b->get();
+    }
+    if (const auto* b = typed<bool>(*sweep, "sweep", "stability", "true or false", problems)) {
+      if (spec.study != Study::baseline && spec.study != Study::open_loop)
+        problems.add(b->source(),
+                     "sweep.stability belongs to study = \"baseline\" or \"open_loop\" (a closed loop's "
+                     "control changes within the case, a sensitivity's cases are perturbations)");
+      spec.stability = b->get();
     }
     if (const auto* i = typed<std::int64_t>(*sweep, "sweep", "threads", "an integer", problems)) {
       if (i->get() < 0 || i->get() > 4096) {

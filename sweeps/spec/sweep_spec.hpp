@@ -44,8 +44,9 @@ struct Axis {
 struct SweepSpec {
   std::string path, name, study_name, output;
   Study study = Study::baseline;
-  bool retrim = false;  // open_loop: trim every actuated case again (default: hold the baseline's trim)
-  int threads = 0;      // 0: all hardware threads
+  bool retrim = false;     // open_loop: trim every actuated case again (default: hold the baseline's trim)
+  bool stability = false;  // baseline, open_loop: Floquet stability of every case into the cube
+  int threads = 0;         // 0: all hardware threads
   std::string preset = "bo105";
   std::vector<std::string> base_sets;  // [base] as "table.key=value" assignments (apply with rs::apply_set)
   std::map<std::string, std::string> base_where;  // [base] key -> "file:line:col" where it is set
@@ -134,6 +135,9 @@ inline constexpr double kSecondsPerCaseFromPrerequisite = 0.25;
 // and the default tolerances (sweeps/examples/open_loop_fig6_3.toml, timed by scripts/bench). A re-trimmed
 // one is assumed to cost a trim (kSecondsPerTrimmedCase).
 inline constexpr double kSecondsPerHeldCase = 0.3;
+// A Floquet analysis (sweep.stability): 2n one-revolution integrations at tight tolerances; the
+// default case's took 7.1 s on one core of this VM (README, "Stability").
+inline constexpr double kSecondsPerStability = 7.0;
 PlanEstimate estimate(const Plan& plan, int threads = 0);
 
 // What `rotorsweep plan SPEC` prints: case count, axes, shared prerequisites, estimated run time and
