@@ -16,23 +16,14 @@
 #include "engine/inflow/wake_lattice.hpp"
 #include "engine/inflow/wake_structure.hpp"
 #include "kernels/biot_savart.hpp"
+#include "tests/support/bo105_wake_setup.hpp"
 
 namespace {
 
 using namespace rs::inflow;
 
-// A Bo-105-like rotor: 4 blades, 19 stations at the midpoints of equal strips over [0.2, 1].
 WakeSetup bo105_setup(double omega = 0.5) {
-  WakeSetup s;
-  const int M = 19;
-  for (int i = 0; i < M; ++i) {
-    s.stations.push_back(0.2 + 0.8 * (i + 0.5) / M);
-    s.station_weights.push_back(0.8 / M);
-  }
-  s.chord = 0.27 / 4.91;
-  s.viscosity = 1.46e-5 / (44.4 * 4.91 * 4.91);
-  s.wake.relaxation = omega;
-  return s;
+  return rs::test::bo105_wake_setup(omega);
 }
 
 TEST(WakeStructure, SinglePeakReleasesTheTipVortexAtTheCentroidOfTheOutboardTrailedVorticity) {
@@ -412,24 +403,29 @@ TEST(FreeWake, StationOrderDoesNotMatter) {
   for (std::size_t n = 0; n < a.size(); ++n) EXPECT_NEAR(a[n], b[n], 1e-12 * scale) << n;
 }
 
+// For both solutions of the geometry (wake.geometry): the relaxation splits its steps over the
+// threads, the marching each step's markers in fixed chunks.
 TEST(FreeWake, SameBitsForAnyThreadCount) {
-  auto run = [](int threads) {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-    WakeSetup s = bo105_setup(0.5);
-    s.wake.turns = 2;
-    FreeWakeInflow w(s);
-    std::vector<double> st(w.state_size());
-    w.initial_state(0.005, st.data());
-    for (int n = 0; n < w.grid().J * w.grid().M; ++n) st[n] *= 1.0 + 0.3 * std::sin(0.1 * n);
-    w.update({0.3, 0.08}, st.data());
-    for (int it = 0; it < 3; ++it) w.relax_geometry({0.3, 0.08});
-    std::vector<double> out(w.marker_z().begin(), w.marker_z().end());
-    out.insert(out.end(), w.normal().begin(), w.normal().end());
-    return out;
-  };
-  const auto a = run(1), b = run(2);
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t n = 0; n < a.size(); ++n) ASSERT_EQ(a[n], b[n]) << n;
+  for (const rs::WakeGeometry geometry : {rs::WakeGeometry::relaxation, rs::WakeGeometry::time_marching}) {
+    auto run = [geometry](int threads) {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+      WakeSetup s = rs::test::bo105_wake_setup(0.5, geometry);
+      s.wake.turns = 2;
+      FreeWakeInflow w(s);
+      std::vector<double> st(w.state_size());
+      w.initial_state(0.005, st.data());
+      for (int n = 0; n < w.grid().J * w.grid().M; ++n) st[n] *= 1.0 + 0.3 * std::sin(0.1 * n);
+      w.update({0.3, 0.08}, st.data());
+      for (int it = 0; it < 3; ++it) w.relax_geometry({0.3, 0.08});
+      std::vector<double> out(w.marker_x().begin(), w.marker_x().end());
+      out.insert(out.end(), w.marker_z().begin(), w.marker_z().end());
+      out.insert(out.end(), w.normal().begin(), w.normal().end());
+      return out;
+    };
+    const auto a = run(1), b = run(2);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t n = 0; n < a.size(); ++n) ASSERT_EQ(a[n], b[n]) << n;
+  }
 }
 
 }  // namespace

@@ -5,7 +5,6 @@
 // equation (seed 4.32) that the marched wake must approach in forward flight; the closed-form flow of
 // a solid-body rotation for the order of the scheme.
 #include <gtest/gtest.h>
-#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,24 +13,14 @@
 
 #include "engine/inflow/free_wake.hpp"
 #include "engine/inflow/wake_marching.hpp"
+#include "tests/support/bo105_wake_setup.hpp"
 
 namespace {
 
 using namespace rs::inflow;
 
-// A Bo-105-like rotor: 4 blades, 19 stations at the midpoints of equal strips over [0.2, 1].
 WakeSetup bo105_setup(rs::WakeGeometry geometry, double omega) {
-  WakeSetup s;
-  const int M = 19;
-  for (int i = 0; i < M; ++i) {
-    s.stations.push_back(0.2 + 0.8 * (i + 0.5) / M);
-    s.station_weights.push_back(0.8 / M);
-  }
-  s.chord = 0.27 / 4.91;
-  s.viscosity = 1.46e-5 / (44.4 * 4.91 * 4.91);
-  s.wake.geometry = geometry;
-  s.wake.relaxation = omega;
-  return s;
+  return rs::test::bo105_wake_setup(omega, geometry);
 }
 
 // Constant circulation carrying C_T = N_b / pi int Gamma r dr, the blades in the hub plane.
@@ -175,25 +164,6 @@ TEST(WakeMarching, ReachesTheRelaxedWakeInForwardFlight) {
               0.01 * relaxed.lambda_induced_mean());
 }
 
-TEST(WakeMarching, SameBitsForAnyThreadCount) {
-  auto run = [](int threads) {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-    WakeSetup s = bo105_setup(rs::WakeGeometry::time_marching, 0.75);
-    s.wake.turns = 2;
-    FreeWakeInflow w(s);
-    std::vector<double> st(w.state_size());
-    w.initial_state(0.005, st.data());
-    for (int n = 0; n < w.grid().J * w.grid().M; ++n) st[n] *= 1.0 + 0.3 * std::sin(0.1 * n);
-    w.update({0.15, 0.02}, st.data());
-    for (int it = 0; it < 2; ++it) w.relax_geometry({0.15, 0.02});
-    std::vector<double> out(w.marker_x().begin(), w.marker_x().end());
-    out.insert(out.end(), w.marker_z().begin(), w.marker_z().end());
-    out.insert(out.end(), w.normal().begin(), w.normal().end());
-    return out;
-  };
-  const auto a = run(1), b = run(2);
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t n = 0; n < a.size(); ++n) ASSERT_EQ(a[n], b[n]) << n;
-}
+// The same bits for any thread count: FreeWake.SameBitsForAnyThreadCount (inflow_free_wake.cpp).
 
 }  // namespace
