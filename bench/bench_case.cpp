@@ -1,8 +1,10 @@
 // bench_case: cost of one trimmed baseline case (bo105 preset, propulsive trim, uniform inflow) at
 // mu = 0.30, 0.20 and 0.35, and of the free-wake case at mu = 0.30 (inflow.model = "free_wake",
-// default [wake]), on one thread (oneTBB limited to one: the wake's steps are otherwise parallel). Best of N
-// runs (--repeat N, default 3) with the spread of the N; ratios against the seed's AVINOR figure and the
-// issue's 1 s target. A timing program, not a test: it checks nothing beyond convergence and repeatability.
+// default [wake]), relaxed and marched (wake.geometry = "time_marching"), and marched at mu = 0.15
+// (where the relaxation does not converge), on one thread (oneTBB limited to one: the wake's steps are
+// otherwise parallel). Best of N runs (--repeat N, default 3) with the spread of the N; ratios against the
+// seed's AVINOR figure and the 1 s target. A timing program, not a test: it checks nothing beyond
+// convergence and repeatability.
 #include <tbb/global_control.h>
 
 #include <algorithm>
@@ -25,21 +27,24 @@ constexpr double kTargetSecondsPerCase = 1.0;  // the issue's target per trimmed
 
 struct Row {
   double mu = 0.0;
-  bool wake = false;
+  bool wake = false, marched = false;
   double best_s = 0.0, worst_s = 0.0;
   int revolutions = 0;
   long ode_steps = 0, rhs = 0;
   bool converged = true, repeatable = true;
 };
 
-Row time_case(double mu, int repeat, rs::InflowModel inflow = rs::InflowModel::uniform) {
+Row time_case(double mu, int repeat, rs::InflowModel inflow = rs::InflowModel::uniform,
+              rs::WakeGeometry geometry = rs::WakeGeometry::relaxation) {
   rs::CaseConfig cfg = rs::load_case_config("", {});
   cfg.flight.mu = mu;
   cfg.inflow.model = inflow;
+  cfg.wake.geometry = geometry;
   rs::validate(cfg);
   Row row;
   row.mu = mu;
   row.wake = inflow == rs::InflowModel::free_wake;
+  row.marched = row.wake && geometry == rs::WakeGeometry::time_marching;
   for (int k = 0; k < repeat; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     const rs::CaseResult res = rs::run_case(cfg);
@@ -86,6 +91,8 @@ int main(int argc, char** argv) {
   try {
     for (double mu : {0.30, 0.20, 0.35}) rows.push_back(time_case(mu, repeat));
     rows.push_back(time_case(0.30, repeat, rs::InflowModel::free_wake));
+    rows.push_back(time_case(0.30, repeat, rs::InflowModel::free_wake, rs::WakeGeometry::time_marching));
+    rows.push_back(time_case(0.15, repeat, rs::InflowModel::free_wake, rs::WakeGeometry::time_marching));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_case: %s\n", e.what());
     return 1;
@@ -95,9 +102,12 @@ int main(int argc, char** argv) {
     std::printf(
         "case mu=%.2f%s: %.3f s/case, %.2f ms/rev, %.2f us/RHS-eval (case time / RHS evaluations), "
         "%d rev, %ld ODE steps, %ld RHS evals; spread (worst-best)/best %.1f%%%s%s\n",
-        r.mu, r.wake ? " free wake" : "", r.best_s, 1e3 * per_rev,
-        1e6 * r.best_s / static_cast<double>(r.rhs), r.revolutions, r.ode_steps, r.rhs,
-        100.0 * (r.worst_s - r.best_s) / r.best_s, r.converged ? "" : "; NOT CONVERGED",
+        r.mu,
+        r.marched ? " free wake marched"
+        : r.wake  ? " free wake"
+                  : "",
+        r.best_s, 1e3 * per_rev, 1e6 * r.best_s / static_cast<double>(r.rhs), r.revolutions, r.ode_steps,
+        r.rhs, 100.0 * (r.worst_s - r.best_s) / r.best_s, r.converged ? "" : "; NOT CONVERGED",
         r.repeatable ? "" : "; COUNTS DIFFER BETWEEN RUNS");
   }
   std::printf(
@@ -106,6 +116,8 @@ int main(int argc, char** argv) {
       "(%s)\n",
       rows[3].best_s / rows[0].best_s, rows[3].best_s / 3.0,
       rows[3].best_s <= 3.0 ? "target met" : "target missed");
+  std::printf("ratio free wake marched / relaxed at mu=0.30 (same run, 1 thread): %.2fx\n",
+              rows[4].best_s / rows[3].best_s);
   for (const Row& r : rows) {
     if (r.wake) continue;
     const double per_rev = r.best_s / r.revolutions;
