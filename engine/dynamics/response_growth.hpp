@@ -44,8 +44,9 @@ class ResponseGrowth {
     failure_inflow_ = inflow;
     failed_ = true;
   }
-  // An induced velocity above this (by Omega R) is no rotor's: hover's is ~0.05, the closest
-  // blade-vortex passes of the free wake give < 0.2.
+  // An induced velocity above this (by Omega R) is no rotor's: hover's mean is ~0.05, and converged
+  // free-wake cases, their closest blade-vortex passes included, reach at most 0.07 - 0.12 (measured
+  // at mu = 0.10 - 0.20, 2026-12-24).
   static constexpr double kInflow = 0.5;
   // "" when the motion did not grow; else what grew, from when to when.
   std::string diagnosis() const {

@@ -12,9 +12,10 @@
 //  - relax_geometry(): one relaxation of the tip vortices for the circulation of the last update.
 //    The marker velocities (free stream + every segment of every blade's wake, bound vortices
 //    included) are integrated in wake age with the five-point central difference of Bagai & Leishman
-//    (the age and azimuth derivatives averaged over a cell), X(j, 0) at the release point (4.33), and
-//    relaxed: X <- X + omega (X_new - X). Then the structure of the trailed circulation (single or
-//    dual peak, release radii) and C are rebuilt.
+//    (the age and azimuth derivatives averaged over a cell), X(j, 0) at the release point (4.33), or,
+//    with wake.geometry = "time_marching", X_new is one revolution of the time-accurate wake marched
+//    from X (wake_marching.hpp); either is relaxed: X <- X + omega (X_new - X). Then the structure of
+//    the trailed circulation (single or dual peak, release radii) and C are rebuilt.
 // The marker velocities and C are computed per wake step in parallel (oneTBB, isolated: a case in a
 // sweep does not take other cases' work); each step writes only its own rows, so the result is the
 // same for any thread count.

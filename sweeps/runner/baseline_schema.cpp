@@ -237,7 +237,7 @@ CaseRecord baseline_record(const sweep::Plan& plan, const sweep::CasePoint& p, i
     rec.strings.push_back({"floquet_least_damped_mode", least ? least->mode : std::string{}});
     rec.numeric.push_back({"floquet_least_damping_ratio", {least ? least->damping : nan}});
     rec.numeric.push_back({"floquet_least_damped_frequency", {least ? least->frequency : nan}});
-    rec.strings.push_back({"floquet_error", ok && r ? r->stability_error : std::string{}});
+    rec.strings.push_back({"floquet_error", ok ? r->stability_error : std::string{}});
   }
   rec.numeric.push_back({"revolutions", {r ? static_cast<double>(r->revolutions) : 0.0}});
   rec.numeric.push_back({"wall_time_s", {wall_time_s}});
