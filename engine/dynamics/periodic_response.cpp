@@ -34,6 +34,11 @@ PeriodicResult PeriodicSolver::solve(const Controls& controls, std::vector<doubl
   rhs_.set_controls(controls);
   const inflow::FlightState flight{controls.mu, controls.alpha_R};
   inflow_.update(flight, inflow_state_.data());
+  // A solve that does not converge leaves the inflow state as it found it (restored at the end): the
+  // caller restarts from a blade state it kept, and the revolutions of a diverged response (a free
+  // wake's circulation 10^2 times its size) would otherwise start the next solve too, which then
+  // diverged in its first revolution (a trim's line search failed that way at mu = 0.10).
+  const std::vector<double> entry_state = inflow_state_;
   const int n = opt.samples_per_rev;
   const int nq = m_.nq;
   const double two_pi = 2.0 * std::numbers::pi;
@@ -213,6 +218,10 @@ PeriodicResult PeriodicSolver::solve(const Controls& controls, std::vector<doubl
   if (!res.converged && res.message.empty())
     res.message = "no periodic steady state within " + std::to_string(opt.max_revolutions) +
                   " revolutions (last change " + std::to_string(res.last_change) + ")";
+  if (!res.converged) {
+    inflow_state_ = entry_state;
+    inflow_.update(flight, inflow_state_.data());
+  }
   res.steps = steps_acc;
   res.rhs_evaluations = evals_acc;
   return res;

@@ -54,12 +54,15 @@ struct PeriodicResult {
 class PeriodicSolver {
  public:
   PeriodicSolver(const RotorModel& model, inflow::InflowModel& inflow, double rtol, double atol);
-  // Starts from y (the state at psi = 0; on return the state after the last revolution).
+  // Starts from y (the state at psi = 0; on return the state after the last revolution) and from the
+  // inflow state the last converged solve ended with (the model's initial state before any). A solve
+  // that does not converge leaves the inflow state and the model as it found them.
   PeriodicResult solve(const Controls& controls, std::vector<double>& y, const PeriodicOptions& opt,
                        LoadsMap* map = nullptr);
   // A state to start from when nothing better is known: undeformed blade, quasi-steady airloads.
   std::vector<double> rest_state(const Controls& controls);
   CoupledRhs& rhs() { return rhs_; }
+  const std::vector<double>& inflow_state() const { return inflow_state_; }
 
  private:
   const RotorModel& m_;

@@ -124,4 +124,40 @@ TEST(InflowInterface, CirculationIsRecordedWhenAskedFor) {
   EXPECT_LT(peak, 0.05);
 }
 
+// A solve that does not converge leaves the inflow state as it found it, so the next solve's answer
+// is the one a fresh solver gives (reference: a second, fresh solver on the same start; bit for bit).
+// The failed solve stops after 3 revolutions, by which time its C_T has left the initial C_W.
+TEST(InflowInterface, AFailedSolveLeavesTheInflowStateAsItFoundIt) {
+  const auto cfg = rs::load_case_config("", {"flight.mu=0.3"});
+  const auto m = rs::dynamics::make_rotor_model(cfg);
+  const auto c = rs::test::mu30_controls();
+  auto used = make_inflow(rs::InflowModel::uniform);
+  auto fresh = make_inflow(rs::InflowModel::uniform);
+  rs::dynamics::PeriodicSolver a(m, *used, 1e-7, 1e-9), b(m, *fresh, 1e-7, 1e-9);
+  const std::vector<double> entry = a.inflow_state();
+  rs::dynamics::PeriodicOptions po;
+  po.tolerance = 1e-7;
+  po.max_revolutions = 80;
+  rs::dynamics::PeriodicOptions short_po = po;
+  short_po.max_revolutions = 3;
+  // The rest state depends on the model's inflow (its quasi-steady airloads): take it before any solve.
+  const std::vector<double> rest = a.rest_state(c);
+  ASSERT_EQ(rest, b.rest_state(c));
+  std::vector<double> y = rest;
+  const auto failed = a.solve(c, y, short_po);
+  ASSERT_FALSE(failed.converged);
+  ASSERT_NE(failed.CT, entry[0]);  // the revolutions moved C_T: the restore is what is tested
+  EXPECT_EQ(a.inflow_state(), entry);
+  y = rest;
+  std::vector<double> z = rest;
+  const auto ra = a.solve(c, y, po);
+  const auto rb = b.solve(c, z, po);
+  ASSERT_TRUE(ra.converged && rb.converged) << ra.message << " / " << rb.message;
+  EXPECT_EQ(ra.revolutions, rb.revolutions);
+  for (int k = 0; k < 12; ++k) EXPECT_EQ(ra.hub.harmonics[k], rb.hub.harmonics[k]) << k;
+  EXPECT_EQ(ra.CT, rb.CT);
+  // A converged solve keeps its state: the next one starts from it.
+  EXPECT_NE(a.inflow_state(), entry);
+}
+
 }  // namespace
