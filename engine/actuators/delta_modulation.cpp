@@ -39,14 +39,22 @@ DeltaModulated delta_modulate(const CaseConfig& cfg, const AfcSchedule& schedule
   const auto [lo, hi] = std::minmax_element(out.dcl_cont.begin(), out.dcl_cont.end());
   out.band = opt.band_fraction * (*hi - *lo);
 
-  // The modulator follows the (periodic) continuous response; its own ROM state carries over from
-  // one revolution to the next, and the last revolution is the result.
+  // The modulator follows the (periodic) continuous response; its own ROM state and level carry over
+  // from one revolution to the next, and the last revolution is the result.
+  // Which jet raises the lift at the modulator's condition (the steady lift change of each is K_l u / U,
+  // seed 3.5): the pressure-side one for the built-in table (the seed's rules); a table of other signs
+  // swaps them.
+  const int raise = p.K[afc_channel(0, 1)] >= p.K[afc_channel(0, 0)] ? -1 : 1;
   AfcRomState xd;
+  int level = 0;
   for (int rev = 0; rev <= opt.settle_revolutions; ++rev)
     for (int k = 0; k < n; ++k) {
       const double now = afc_rom_outputs(p, xd, U).dcl;
       const double e = now - out.dcl_cont[k];
-      const int level = e > out.band ? 1 : (e < -out.band ? -1 : 0);
+      if (e < -out.band)
+        level = out.dcl_cont[k] >= 0.0 ? raise : 0;
+      else if (e > out.band)
+        level = out.dcl_cont[k] < 0.0 ? -raise : 0;
       if (rev == opt.settle_revolutions) {
         out.dcl_disc[k] = now;
         out.level[k] = level;

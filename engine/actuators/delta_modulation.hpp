@@ -1,10 +1,21 @@
 #pragma once
 // Continuous jet signal -> discrete jets by linear delta modulation (seed §5.4): the standalone ROM
 // at one flow condition (default M = 0.45, alpha = 5 deg) is driven by the continuous signal, and a
-// discrete signal of levels -1 (pressure-side jet on), 0 (off), +1 (suction-side jet on) is chosen
-// sample by sample so that its ROM lift follows the continuous one within a band of +-10 % of the
-// continuous lift's range over a revolution: above the band the suction-side jet (which lowers the
-// lift) blows, below it the pressure-side jet, inside it both are off.
+// discrete signal of levels -1 (pressure-side jet on: raises the lift), 0 (off), +1 (suction-side jet
+// on: lowers it; a table whose jets act the other way round swaps the two) is chosen sample by sample so that
+// its ROM lift follows the continuous one within a band of +-10 % of the continuous lift's range over a
+// revolution. The rules are the seed's (§5.4, below Fig. 5.3): only when the discrete lift leaves the band
+// does the level change,
+//  - below the band (the lift must rise): the pressure-side jet where the continuous lift change is
+//    positive, both jets off where it is negative;
+//  - above the band (the lift must fall): the suction-side jet where it is negative, off where it is
+//    positive;
+// and inside the band the level is held. So the discrete lift swings across the whole band about
+// the continuous one, and its low harmonics are the continuous signal's (a few % at 2-5/rev,
+// tests/unit/actuators_delta_modulation.cpp). Switching off inside the band instead (this code until
+// 2026-12-25) let the lift decay to the band's edge nearer zero and stay there: a bias of one band
+// against the signal's sign, 27-29 % of the 2-5/rev harmonics, which cost the closed loop's discrete
+// jets 6-18 points of vibration reduction.
 //
 // A case with actuator.discrete runs on these levels (jet_command.hpp).
 #include <vector>

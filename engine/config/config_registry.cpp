@@ -308,7 +308,7 @@ std::vector<KeyInfo> build_registry() {
       RS_KEY(real, actuator, u4s, "1", {in(-1), in(1)}, "S", "Harmonic signal: sin 4 psi amplitude"),
       RS_KEY(real, actuator, u5c, "1", {in(-1), in(1)}, "S", "Harmonic signal: cos 5 psi amplitude"),
       RS_KEY(real, actuator, u5s, "1", {in(-1), in(1)}, "S", "Harmonic signal: sin 5 psi amplitude"),
-      RS_KEY(boolean, actuator, discrete, "", "Discrete jets: the signal delta-modulated into pulses of -1, 0, +1 times actuator.discrete_strength (seed 5.4: standalone ROM at M = 0.45, alpha = 5 deg, +-10 % band, 0.1 deg clock)"),
+      RS_KEY(boolean, actuator, discrete, "", "Discrete jets: the signal delta-modulated into pulses of -1, 0, +1 times actuator.discrete_strength (seed 5.4: standalone ROM at M = 0.45, alpha = 5 deg, +-10 % band; the level changes only where the ROM lift leaves the band, by the seed's rules, at the ticks of actuator.discrete_clock_deg)"),
       RS_KEY(optional_real, actuator, discrete_strength, "1", {ex(0), in(1)}, "S", "Discrete jets: strength u of a jet that is on; unset: the continuous signal's peak |u_cont|"),
       RS_KEY(real, actuator, discrete_clock_deg, "deg", {in(0.05), in(10)}, "E", "Discrete jets: azimuth between the modulator's decisions (the valves' clock; 1 deg is 2.5 kHz at the Bo-105's 44.4 rad/s); the jets switch at its ticks; default is an estimate"),
       RS_KEY(text, actuator, afc_table, "", "CSV of identified jet process models (docs/afc_rom_table.md), relative to the working directory; empty: the built-in table, a reconstruction from the seed's reported trends (not its CFD)"),

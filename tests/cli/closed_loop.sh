@@ -3,7 +3,7 @@
 # "control"): the JSON has the control object with the fields scripts rely on (issue 5 names), the
 # final control within the saturation limit, a lower vibration objective than the baseline, and the
 # discrete-jet rerun; an HHC case without an actuator is bad input (exit 2). Cheap tolerances as in
-# tests/unit/case_closed_loop.cpp, whose numbers (97 % continuous, 87 % discrete) are the reference.
+# tests/unit/case_closed_loop.cpp, whose numbers (97.4 % continuous, 97.2 % discrete) are the reference.
 set -u
 BIN="$1"
 TMP=$(mktemp -d)
@@ -41,7 +41,7 @@ assert c["u"] == h["u"][-1]
 J0, J = c["baseline"]["vibration_objective_nd"], d["hub"]["vibration_objective_nd"]
 assert abs(c["vibration_reduction_pct"] - 100 * (1 - J / J0)) < 1e-9
 assert c["vibration_reduction_pct"] > 80, c["vibration_reduction_pct"]
-assert c["discrete"] is not None and c["vibration_reduction_discrete_pct"] > 75, c["vibration_reduction_discrete_pct"]
+assert c["discrete"] is not None and c["vibration_reduction_discrete_pct"] > 90, c["vibration_reduction_discrete_pct"]
 s = c["sensitivity"]
 assert len(s["T"]) == 12 and all(len(r) == 8 for r in s["T"]) and s["output"][0] == "Fx4c"
 assert len(s["block_determinants"]) == 4 and len(s["block_determinants"][0]) == 6

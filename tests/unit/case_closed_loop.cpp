@@ -69,19 +69,20 @@ TEST(ClosedLoop, AfcWithSaturationLowersVibrationWithinTheLimit) {
   EXPECT_NEAR(r.final.CT, r.baseline.CT, 5e-3 * r.baseline.CT);
 
   // Discrete jets (seed §5.4, Fig. 5.5: minor differences). Measured here: the continuous control
-  // lowers J by 97.4 %, its discrete rerun by 86.9 %; the discrete hub loads differ from the
-  // continuous ones by 0.28 of the baseline's |z|. The delta modulator holds Delta C_l within a +-10 %
-  // band of its range only up to ~1.5 bands at the 1 deg clock (README, "Discrete jets"), i.e. ~15 % of
-  // the control's contribution, which cancels ~|z_base|: hence the tolerances, 15 points of reduction
-  // and 0.45 |z_base|, with the discrete result itself still a large reduction (> 75 %).
+  // lowers J by 97.4 %, its discrete rerun by 97.2 %; the discrete hub loads differ from the
+  // continuous ones by 0.089 of the baseline's |z|. The delta modulator keeps the 2-5/rev harmonics of
+  // the ROM's lift to 5-7 % at its own flow condition (tests/unit/actuators_delta_modulation.cpp); the
+  // blade's sections see other Mach numbers and angles. The control's contribution cancels ~|z_base|,
+  // hence the tolerances: 0.15 |z_base|, 3 points of reduction, the discrete result above 90 %. (With
+  // the modulator's former rule, off inside the band: 86.9 % and 0.28 |z_base|.)
   ASSERT_TRUE(r.discrete.has_value());
   const double dz =
       (r.discrete->hub_harmonics_nd - r.final.hub_harmonics_nd).norm() / r.baseline.hub_harmonics_nd.norm();
   std::printf("  discrete: |z_disc - z_cont| / |z_base| = %.3f, jet power %.4f kW\n", dz,
               r.jet_power_discrete_kw);
-  EXPECT_GT(r.vibration_reduction_discrete_pct, 75.0);
-  EXPECT_LT(std::abs(r.vibration_reduction_pct - r.vibration_reduction_discrete_pct), 15.0);
-  EXPECT_LT(dz, 0.45);
+  EXPECT_GT(r.vibration_reduction_discrete_pct, 90.0);
+  EXPECT_LT(std::abs(r.vibration_reduction_pct - r.vibration_reduction_discrete_pct), 3.0);
+  EXPECT_LT(dz, 0.15);
   // The pulses run at the continuous peak strength, so the jets stay within the power limit too.
   EXPECT_LE(r.jet_power_discrete_kw, 4 * 0.1 * (1 + 1e-9));
 }
