@@ -10,7 +10,6 @@
 //   - bad tables: the message names file:line and the column.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -396,31 +395,6 @@ TEST(AfcSchedule, CopyMoveAndEmpty) {
     EXPECT_EQ(q.K[k], 0.0);
     EXPECT_EQ(q.tau[k], 1.0);
   }
-}
-
-TEST(AfcSchedule, EvaluateCost) {
-  // evaluate() runs in the ODE right-hand side: a bilinear look-up, no allocation.
-  const AfcSchedule s = AfcSchedule::load("");
-  std::vector<double> m(4096), a(4096);
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> um(0.1, 0.8), ua(-5.0 * kDeg, 15.0 * kDeg);
-  for (std::size_t i = 0; i < m.size(); ++i) {
-    m[i] = um(rng);
-    a[i] = ua(rng);
-  }
-  AfcParams p;
-  double sum = 0.0;
-  const int reps = 250;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int r = 0; r < reps; ++r)
-    for (std::size_t i = 0; i < m.size(); ++i) {
-      s.evaluate(m[i], a[i], p);
-      sum += p.K[1];
-    }
-  const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() /
-                    (reps * static_cast<double>(m.size()));
-  std::printf("[ measured ] AfcSchedule::evaluate: %.1f ns per call (checksum %.6g)\n", ns, sum);
-  EXPECT_LT(ns, 2000.0);  // loose: sanitizer builds and loaded machines
 }
 
 }  // namespace

@@ -2,7 +2,6 @@
 // distances counted by hand, and the documented bounds (a limit, a length check before comparing).
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <string>
 
 #include "engine/config/message_text.hpp"
@@ -21,14 +20,13 @@ TEST(MessageText, EditDistanceCountsEditsAndTranspositions) {
 }
 
 // Past the limit the answer is limit + 1, found from the lengths alone or from a row that is
-// already too far: a 3 MB word against a registry key costs nothing.
+// already too far (so a 3 MB word against a registry key costs nothing; not timed here: speed
+// belongs in scripts/bench).
 TEST(MessageText, EditDistanceStopsAtItsLimit) {
   EXPECT_EQ(edit_distance("kitten", "sitting", 2), 3u);
   const std::string huge(3'000'000, 'x');
-  const auto t0 = std::chrono::steady_clock::now();
   EXPECT_EQ(edit_distance(huge, "rotor.radius", 3), 4u);
   EXPECT_EQ(edit_distance(std::string(40, 'a'), std::string(40, 'b'), 3), 4u);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0.5);
 }
 
 TEST(MessageText, ClosestWithinAThirdOfTheWord) {
