@@ -22,6 +22,8 @@ JetCommand::JetCommand(const CaseConfig& cfg, const AfcSchedule& schedule) : a_(
   if (!a_.discrete) return;
   DeltaModulationOptions opt;
   opt.strength = discrete_jet_strength(a_);
+  opt.mach = a_.discrete_mach;
+  opt.alpha_deg = a_.discrete_alpha_deg;
   opt.samples_per_rev = std::max(1, static_cast<int>(std::lround(360.0 / a_.discrete_clock_deg)));
   strength_ = opt.strength;
   levels_ = delta_modulate(cfg, schedule, opt).level;

@@ -162,7 +162,9 @@ struct ActuatorConfig {
   bool discrete = false;
   std::optional<double> discrete_strength;
   double discrete_clock_deg = 1.0;  // azimuth between the modulator's decisions, E
-  std::string afc_table;            // CSV of identified process models; empty: built-in reconstruction
+  double discrete_mach = 0.45;      // the flow condition of the modulator's standalone ROM (seed §5.4), S
+  double discrete_alpha_deg = 5.0;
+  std::string afc_table;  // CSV of identified process models; empty: built-in reconstruction
   // Factors on the table's gains K (afc_gain_scaling.hpp): every gain, and the suction side's on top;
   // settings for sensitivity studies, not estimates (1: the table as it is).
   double afc_gain_scale = 1.0;

@@ -71,6 +71,28 @@ TEST(JetCommand, DiscreteLevelsAreTheModulatorsHeldOverEachTick) {
   EXPECT_GT(switches, 8);  // pulses, not a copy of the continuous signal
 }
 
+// The modulator's standalone ROM runs at actuator.discrete_mach and discrete_alpha_deg, whose
+// defaults are the seed's condition (§5.4: M = 0.45, alpha = 5 deg), DeltaModulationOptions' own.
+TEST(JetCommand, TheModulatorsFlowConditionIsConfigured) {
+  const rs::CaseConfig defaults;
+  const rs::actuators::DeltaModulationOptions seed;
+  EXPECT_EQ(defaults.actuator.discrete_mach, seed.mach);
+  EXPECT_EQ(defaults.actuator.discrete_alpha_deg, seed.alpha_deg);
+  const auto cfg = harmonic({"actuator.u4c=0.4", "actuator.u2s=0.3", "actuator.discrete=true",
+                             "actuator.discrete_mach=0.35", "actuator.discrete_alpha_deg=2"});
+  const auto schedule = rs::actuators::AfcSchedule::load("");
+  const JetCommand c(cfg, schedule);
+  rs::actuators::DeltaModulationOptions opt;
+  opt.samples_per_rev = 360;
+  opt.strength = rs::actuators::discrete_jet_strength(cfg.actuator);
+  opt.mach = 0.35;
+  opt.alpha_deg = 2.0;
+  EXPECT_EQ(c.levels(), rs::actuators::delta_modulate(cfg, schedule, opt).level);
+  const JetCommand at_seed(harmonic({"actuator.u4c=0.4", "actuator.u2s=0.3", "actuator.discrete=true"}),
+                           schedule);
+  EXPECT_NE(c.levels(), at_seed.levels());
+}
+
 TEST(JetCommand, DiscreteJetPowerIsTheCubeLawOverTheTicksOn) {
   const auto cfg = harmonic({"actuator.u4c=0.5", "actuator.discrete=true", "actuator.discrete_strength=0.5",
                              "actuator.switch_deg=0"});

@@ -52,7 +52,8 @@ namespace {
   X(actuator, afc_gain_scale) X(actuator, afc_ss_gain_scale)                                             \
   X(actuator, jet_power_full_kw) X(actuator, microflap_delta0) X(actuator, microflap_max)                \
   X(actuator, microflap_table) X(actuator, microflap_lag) X(actuator, discrete)                         \
-  X(actuator, discrete_strength) X(actuator, discrete_clock_deg)                                         \
+  X(actuator, discrete_strength) X(actuator, discrete_clock_deg) X(actuator, discrete_mach)             \
+  X(actuator, discrete_alpha_deg)                                                                        \
   X(control, hhc) X(control, fd_stencil) X(control, fd_step) X(control, saturation_power_kw)             \
   X(control, control_weight) X(control, max_updates) X(control, update_tol) X(control, retrim)          \
   X(control, discrete_rerun) X(control, q_fx) X(control, q_fy) X(control, q_fz) X(control, q_mx)        \
