@@ -13,41 +13,27 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
+#include <exception>
 #include <random>
-#include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/actuators/afc_schedule.hpp"
 #include "engine/actuators/kriging.hpp"
+#include "engine/config/input_file.hpp"
+#include "engine/config/named_csv.hpp"
 #include "rotorsweep/version.hpp"
 
 namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
-constexpr int kColumns = 14;  // mach, alpha_deg, then the twelve parameters (docs/afc_rom_table.md)
+constexpr int kColumns = 14;  // mach, alpha_deg, then the twelve parameters
 
-// The training rows of the table: '#' lines and the header skipped, the rest comma-separated numbers.
-std::vector<std::vector<double>> read_rows(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (header) {
-      header = false;
-      continue;
-    }
-    std::vector<double> row;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
-    if (row.size() == kColumns) rows.push_back(row);
-  }
-  return rows;
-}
+// The table's columns in the header's names (docs/afc_rom_table.md), read by the engine's CSV reader.
+const std::vector<std::string_view> kNames = {"mach",     "alpha_deg", "K_l_ss",   "K_l_ps",   "K_m_ss",
+                                              "K_m_ps",   "K_d_ss",    "K_d_ps",   "tau_l_ss", "tau_l_ps",
+                                              "tau_m_ss", "tau_m_ps",  "tau_d_ss", "tau_d_ps"};
 
 }  // namespace
 
@@ -60,11 +46,13 @@ int main(int argc, char** argv) {
     }
   }
   const std::string table = "data/afc_rom_reconstructed.csv";
-  const auto rows = read_rows(table);
-  if (rows.size() < 3) {
-    std::fprintf(stderr,
-                 "bench_afc_schedule: cannot read the training points of %s (run from the repository root)\n",
-                 table.c_str());
+  std::vector<std::vector<double>> rows;
+  try {
+    rows = rs::read_named_csv(rs::read_input_file(table, rs::kMaxTableFileBytes, "AFC ROM table"), table,
+                              kNames, "mach, alpha_deg, K_<l|m|d>_<ss|ps>, tau_<l|m|d>_<ss|ps>")
+               .rows;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_afc_schedule: %s (run from the repository root)\n", e.what());
     return 1;
   }
   const int n = static_cast<int>(rows.size());
