@@ -39,12 +39,8 @@ const std::vector<std::string_view> kNames = {"mach",     "alpha_deg", "K_l_ss",
 
 int main(int argc, char** argv) {
   int repeat = 7;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--repeat") == 0 && i + 1 < argc) {
-      repeat = std::atoi(argv[++i]);
-      if (repeat < 1) repeat = 1;
-    }
-  }
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--repeat") == 0 && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
   const std::string table = "data/afc_rom_reconstructed.csv";
   std::vector<std::vector<double>> rows;
   try {
