@@ -100,6 +100,7 @@ struct WakeConfig {
   double eddy_viscosity_factor = 50;     // delta of the Squire core growth, E
   double kinematic_viscosity = 1.46e-5;  // m^2/s (ISA sea level), E
   double sheet_core_chords = 1.0;        // core of the near-wake sheet, root and bound vortices / c, E
+  int far_wake_trailers = 0;             // inboard sheet trailers kept in the far wake (0: rolled up, seed)
   bool own_shed_wake = false;  // a blade's stations see its own near-wake shed vorticity (wake_lattice.hpp)
   WakeGeometry geometry = WakeGeometry::relaxation;  // how each geometry update is solved
   double relaxation = 0.75;                          // omega of the geometry relaxation

@@ -338,21 +338,23 @@ void FreeWakeInflow::fit_fourier() {
 }
 
 WakeShape FreeWakeInflow::current_shape() const {
-  return {&grid_,
-          setup_.blades,
-          structure_,
-          node_height_,
-          mx_,
-          my_,
-          mz_,
-          vx_,
-          vy_,
-          vz_,
-          descent_,
-          tip_core_,
-          setup_.wake.sheet_core_chords * setup_.chord,
-          edges_,
-          edge_height_};
+  WakeShape w{&grid_,
+              setup_.blades,
+              structure_,
+              node_height_,
+              mx_,
+              my_,
+              mz_,
+              vx_,
+              vy_,
+              vz_,
+              descent_,
+              tip_core_,
+              setup_.wake.sheet_core_chords * setup_.chord,
+              edges_,
+              edge_height_};
+  w.far_trailers = setup_.wake.far_wake_trailers;
+  return w;
 }
 
 void FreeWakeInflow::relaxed_geometry(std::vector<double>& nx, std::vector<double>& ny,

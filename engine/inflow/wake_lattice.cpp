@@ -1,5 +1,6 @@
 #include "engine/inflow/wake_lattice.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rs::inflow {
@@ -91,6 +92,69 @@ void WakeLattice::build(const WakeShape& w, int j, const OwnWake& own) {
           add(qa, qd, w.sheet_core, self, -1, env, 1);
         }
       }
+    }
+    if (w.far_trailers > 0 && !w.edges.empty()) {
+      // Far wake with the inboard sheet spread over N + 1 bands between the root and the middle
+      // node (header); the middle-tip ring as below.
+      const int N = w.far_trailers;
+      // Line a (0: root, N + 1: middle) of row k: released at its radius and the blade's height
+      // there, plus the tip vortex's distortion in proportion to radius, ramped in over the first
+      // K_near ages of the far wake so that its first row is the near wake's last.
+      auto line = [&](int k, int a, double* p) {
+        const int c = creation(k);
+        const TrailStructure& st = w.structure[c];
+        const double* zn = w.node_height.data() + static_cast<std::size_t>(c) * (M + 1);
+        const double r0 = st.node[0], r1 = st.node[st.mid];
+        const double rho = r0 + (r1 - r0) * a / (N + 1);
+        int m = 0;
+        while (m + 1 < st.mid && st.node[m + 1] < rho) ++m;
+        const double span = st.node[m + 1] - st.node[m];
+        const double t = span > 0.0 ? std::clamp((rho - st.node[m]) / span, 0.0, 1.0) : 0.0;
+        released(k, rho, zn[m] + t * (zn[m + 1] - zn[m]), p);
+        double tip[3], marker[3];
+        released(k, st.node[M], zn[M], tip);
+        node(k, M, marker);
+        const double f = rho / st.node[M] * std::min(1.0, static_cast<double>(k - Kn) / Kn);
+        for (int d = 0; d < 3; ++d) p[d] += f * (marker[d] - tip[d]);
+      };
+      // Column of band a of row k: the station whose strip holds the band's centre, at most the
+      // inner ring's station.
+      auto band = [&](int k, int a) {
+        const int c = creation(k);
+        const TrailStructure& st = w.structure[c];
+        const double centre = st.node[0] + (st.node[st.mid] - st.node[0]) * (a + 0.5) / (N + 1);
+        int i = 0;
+        while (i + 1 < M && w.edges[i + 1] <= centre) ++i;
+        return c * M + std::min(i, st.src_inner);
+      };
+      auto outer = [&](int k) { return col(k, M - 1); };
+      std::vector<double>& p = line_buf_;
+      p.assign(static_cast<std::size_t>(2 * 3 * (N + 3)), 0.0);
+      double* row = p.data();                 // lines 0 .. N + 1 and the tip of row k
+      double* next = p.data() + 3 * (N + 3);  // the same of row k + 1
+      auto fill = [&](int k, double* r) {
+        for (int a = 0; a <= N + 1; ++a) line(k, a, r + 3 * a);
+        node(k, M, r + 3 * (N + 2));
+      };
+      fill(Kn, row);
+      for (int k = Kn; k <= K; ++k) {
+        for (int a = 0; a <= N; ++a)
+          add(row + 3 * a, row + 3 * (a + 1), w.sheet_core, k < K ? band(k, a) : 0, k < K ? 1 : 0,
+              k > Kn ? band(k - 1, a) : 0, k > Kn ? -1 : 0);
+        add(row + 3 * (N + 1), row + 3 * (N + 2), w.sheet_core, k < K ? outer(k) : 0, k < K ? 1 : 0,
+            k > Kn ? outer(k - 1) : 0, k > Kn ? -1 : 0);
+        if (k == K) break;
+        fill(k + 1, next);
+        add(row, next, w.sheet_core, band(k, 0), -1, 0, 0);
+        for (int a = 1; a <= N; ++a)
+          add(row + 3 * a, next + 3 * a, w.sheet_core, band(k, a - 1), 1, band(k, a), -1);
+        // The middle line is the dual peak's inboard vortex, else part of the sheet.
+        add(row + 3 * (N + 1), next + 3 * (N + 1),
+            w.structure[creation(k)].dual ? w.tip_core[k] : w.sheet_core, band(k, N), 1, outer(k), -1);
+        add(row + 3 * (N + 2), next + 3 * (N + 2), w.tip_core[k], outer(k), 1, 0, 0);
+        std::swap(row, next);
+      }
+      continue;
     }
     // Far wake: rings root-mid (inner) and mid-tip (outer) per age.
     auto inner = [&](int k) { return creation(k) * M + w.structure[creation(k)].src_inner; };

@@ -13,6 +13,15 @@
 //  - Far wake (ages K_near .. K): the rolled-up wake, two rings per age between the root, middle and
 //    tip trailers: the tip vortex (free), the inboard vortex of the dual-peak model (or, single peak,
 //    a zero-strength middle line), the root vortex (prescribed), and the shed vorticity between them.
+//    With far_trailers = N > 0 the root-middle ring is split into N + 1 bands of equal width, each
+//    carrying the circulation of the station at its centre, so the inboard sheet's trailed vorticity
+//    stays spread over the span instead of lumped at the root. Lumped, every station inside the
+//    contracted tip vortex sees the whole tube's inflow, N_b Gamma_max / (2 pitch), however little it
+//    trails itself; spread, a station at r sees about N_b Gamma(r) / (2 pitch), the blade-element
+//    momentum result. The sheet's lines are prescribed: released like the root vortex, plus the tip
+//    vortex's distortion D (seed 4.31) in proportion to radius (ramped in over the far wake's first
+//    K_near ages), so in hover they contract with it. The middle line is then part of the sheet
+//    (its core the sheet's) unless it is the dual peak's inboard vortex, which takes D too.
 // Every segment's circulation is a signed sum of at most two station circulations Gamma(c, i), the
 // columns c M + i of the influence matrix: the lattice is built from closed rings, so the wake is
 // divergence free at every node (the whole wake; the blade's own view of it leaves out what OwnWake
@@ -43,6 +52,10 @@ struct WakeShape {
   // The strip edges (M + 1) and the blade's height there per creation step [c * (M + 1) + m]: the
   // nodes of the near wake's dip rings (wake_structure.hpp, envelope).
   std::span<const double> edges, edge_height;
+  // Trailers of the inboard sheet kept in the far wake between the root and the middle node
+  // (wake.far_wake_trailers; needs edges). 0: the rolled-up far wake above, every inboard trailed
+  // vorticity in the root vortex (seed Figs. 4.4-4.5).
+  int far_trailers = 0;
 };
 
 // Which parts of the reference blade's own wake a lattice holds (the struct's defaults: all of it,
@@ -80,6 +93,7 @@ class WakeLattice {
   std::vector<double> ax_, ay_, az_, bx_, by_, bz_, core_, gamma_;
   std::vector<std::array<int, 2>> col_;
   std::vector<std::array<std::int8_t, 2>> sgn_;
+  std::vector<double> line_buf_;  // the far sheet's line points of two rows (build)
 };
 
 }  // namespace rs::inflow

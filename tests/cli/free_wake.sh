@@ -3,8 +3,9 @@
 # (exit 0), the wake's diagnostics and files are written, the disk-mean inflow is near Glauert's and
 # its fore-aft gradient is positive and of Drees' size, the hub loads are converged in the wake's
 # azimuth step, docs/case-output.md describes every wake field and file column written, and
-# scripts/plot_wake.py draws the files; the time-marched wake agrees with the relaxed one, and a
-# near-wake sheet of half a chord converges too.
+# scripts/plot_wake.py draws the files; the time-marched wake agrees with the relaxed one, a
+# near-wake sheet of half a chord converges too, and so does a trimmed hover with the far wake's
+# inboard sheet.
 # References: Glauert's momentum relation lambda_i = C_T / (2 sqrt(mu^2 + lambda^2)); Drees'
 # kappa_x = 4/3 (1 - cos chi - 1.8 mu^2) / sin chi, tan chi = mu / lambda (Leishman, ch. 3).
 # Usage: bash free_wake.sh /path/to/rotorsweep /path/to/repo
@@ -222,6 +223,38 @@ from glauert import induced_over_glauert
 d = json.load(open(sys.argv[1]))
 assert d["converged"], d["reason"]
 assert abs(induced_over_glauert(d) - 1) < 0.15, induced_over_glauert(d)
+PY
+
+# A trimmed hover converges with the far wake's inboard sheet (wake.far_wake_trailers = 8; with the
+# rolled-up far wake, 0, it fails after three relaxations: README, "Free wake: the far wake's inboard
+# sheet"). Reference for its inflow: the annulus momentum theory of its own loads,
+# lambda(r) = sqrt(N_b dT/dr / (4 pi rho r)) / (Omega R). Measured: 0.76 of it at 0.41 R rising to 1.01
+# at 0.73 R (the lumped far wake's first trim: above 2 inboard); bounds 0.6-1.2.
+"$BIN" case --set flight.mu=0 --set inflow.model=free_wake --set wake.far_wake_trailers=8 --json \
+  --loads-map "$TMP/hover_loads.csv" --inflow-map "$TMP/hover_inflow.csv" >"$TMP/hover.json" 2>"$TMP/errh" \
+  || fail "trimmed hover with the far wake's inboard sheet exited $?: $(tail -3 "$TMP/errh")"
+$PY - "$TMP/hover.json" "$TMP/hover_loads.csv" "$TMP/hover_inflow.csv" <<'PY' || fail "hover inflow"
+import csv, json, math, sys
+d = json.load(open(sys.argv[1]))
+assert d["converged"], d["reason"]
+def rows(f):
+    return list(csv.DictReader(l for l in open(f) if not l.startswith("#")))
+R, chord, rho, a, omega, blades = 4.91, 0.27, 1.225, 340.3, 44.4, 4  # the built-in rotor and air
+load, lam = {}, {}
+for r in rows(sys.argv[2]):  # M^2 C_n over azimuth: the section's normal force per span
+    load.setdefault(round(float(r["r_over_R"]), 4), []).append(0.5 * rho * a * a * chord * float(r["M2Cn"]))
+for r in rows(sys.argv[3]):
+    lam.setdefault(round(float(r["r_over_R"]), 4), []).append(float(r["lambda_i"]))
+checked = 0
+for x in sorted(load):
+    if not 0.4 <= x <= 0.75:
+        continue
+    dTdr = sum(load[x]) / len(load[x])
+    annulus = math.sqrt(blades * dTdr / (4 * math.pi * rho * x * R)) / (omega * R)
+    ratio = (sum(lam[x]) / len(lam[x])) / annulus
+    assert 0.6 < ratio < 1.2, (x, ratio)
+    checked += 1
+assert checked >= 5, checked
 PY
 
 if $PY -c "import matplotlib" 2>/dev/null; then

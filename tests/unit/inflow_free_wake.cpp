@@ -99,9 +99,12 @@ TEST(WakeLattice, VortexLinesDoNotEnd) {
   for (const TrailStructure& t : st)
     for (int i = 0; i < M; ++i) dips += t.envelope[i] != i;
   EXPECT_GT(dips, 0);  // the dip rings are part of what is checked
-  const WakeShape shape{&g,  s.blades, st,   heights, mx,   my,    mz,          0.2,
-                        0.0, -0.01,    0.03, core,    0.05, edges, edge_heights};
-  for (int j = 0; j < J; j += 5) {
+  WakeShape shape{&g,  s.blades, st,   heights, mx,   my,    mz,          0.2,
+                  0.0, -0.01,    0.03, core,    0.05, edges, edge_heights};
+  // The rolled-up far wake, and the far wake with the inboard sheet kept (wake.far_wake_trailers).
+  for (int pass = 0; pass < 2 * J; pass += 5) {
+    const int j = pass % J;
+    shape.far_trailers = pass < J ? 0 : 3;
     WakeLattice lattice;
     lattice.build(shape, j, kWholeWake);
     lattice.strengths(gamma);
@@ -113,7 +116,8 @@ TEST(WakeLattice, VortexLinesDoNotEnd) {
     }
     // The far end of the wake and the blades' root and tip (where the bound vortex turns into the
     // trailers) balance too: the rings are closed everywhere.
-    for (const auto& [p, b] : balance) EXPECT_NEAR(b, 0.0, 1e-12) << "step " << j;
+    for (const auto& [p, b] : balance)
+      EXPECT_NEAR(b, 0.0, 1e-12) << "step " << j << ", far-wake trailers " << shape.far_trailers;
   }
 }
 
@@ -305,6 +309,62 @@ TEST(HoverWake, MatchesMomentumTheoryAndLandgrebe) {
   wake.induced(psi + h, stations, {hi.data(), d.data(), x.data(), xr.data(), y.data(), yr.data()});
   wake.induced(psi - h, stations, {lo.data(), d.data(), x.data(), xr.data(), y.data(), yr.data()});
   for (int i = 0; i < M; ++i) EXPECT_NEAR(nr[i], (hi[i] - lo[i]) / (2 * h), 1e-7);
+}
+
+// The far wake's inboard sheet (wake.far_wake_trailers). Reference: the vortex-cylinder theory of
+// an actuator disk (Joukowsky's rotor; Branlard & Gaunaa, Wind Energy 2015): a hover wake of N_b
+// helical trailers per radius, pitch h = 2 pi d per revolution (d the descent per radian), is a
+// set of nested semi-infinite cylinders of circumferential vorticity N_b dGamma / h, and at the
+// disk a cylinder induces gamma / 2 inside itself and nothing outside. So a station at r sees
+// lambda(r) = N_b Gamma(r) / (4 pi d), whatever the circulation outboard of it. The wake here is the
+// undistorted one of the first update (no contraction), 20 turns long (the missing far end: < 1 %).
+std::vector<double> hover_sheet_inflow(const std::vector<double>& gamma_of_station, int far_trailers,
+                                       double* descent) {
+  WakeSetup s = bo105_setup(0.5);
+  s.wake.azimuth_step_deg = 30.0;
+  s.wake.turns = 20;
+  s.wake.far_wake_trailers = far_trailers;
+  FreeWakeInflow wake(s);
+  const int J = wake.grid().J, M = wake.grid().M;
+  std::vector<double> st(wake.state_size(), 0.0);
+  for (int j = 0; j < J; ++j)
+    for (int i = 0; i < M; ++i) st[j * M + i] = gamma_of_station[i];
+  wake.update({0.0, 0.0}, st.data());
+  *descent = wake.export_state().descent;
+  std::vector<double> lambda(M, 0.0);
+  for (int j = 0; j < J; ++j)
+    for (int i = 0; i < M; ++i) lambda[i] += wake.normal()[j * M + i] / J;
+  return lambda;
+}
+
+TEST(FarWakeSheet, HoverInflowFollowsTheLocalCirculation) {
+  constexpr double CT = 0.005;
+  const WakeSetup s = bo105_setup(0.5);
+  const int M = static_cast<int>(s.stations.size());
+  // Gamma = Gamma_0 r carrying C_T = N_b / pi int Gamma r dr.
+  double r2 = 0.0;
+  for (int i = 0; i < M; ++i) r2 += s.stations[i] * s.stations[i] * s.station_weights[i];
+  const double g0 = std::numbers::pi * CT / (s.blades * r2);
+  std::vector<double> gamma(M);
+  for (int i = 0; i < M; ++i) gamma[i] = g0 * s.stations[i];
+  double d16 = 0.0, d0 = 0.0;
+  const std::vector<double> spread = hover_sheet_inflow(gamma, 16, &d16);
+  const std::vector<double> lumped = hover_sheet_inflow(gamma, 0, &d0);
+  ASSERT_GT(d16, 0.0);
+  EXPECT_EQ(d16, d0);  // the same first geometry: the descent is momentum theory's for this C_T
+  // Stations between 0.4 and 0.8 R, away from the root vortex and the tip. Measured with 16
+  // trailers: within -2.5 ... +1.5 % of the cylinders' value; tolerance 5 %. Lumped into the root
+  // vortex (0 trailers) every station sees nearly the tip's value: +23 % at 0.77 R, +106 % at 0.43 R.
+  int checked = 0;
+  for (int i = 0; i < M; ++i) {
+    const double r = s.stations[i];
+    if (r < 0.4 || r > 0.8) continue;
+    const double theory = s.blades * gamma[i] / (4.0 * std::numbers::pi * d16);
+    EXPECT_NEAR(spread[i], theory, 0.05 * theory) << "r = " << r;
+    EXPECT_GT(lumped[i], 1.2 * theory) << "r = " << r;
+    ++checked;
+  }
+  EXPECT_GE(checked, 8);
 }
 
 // Seed 4.34 assembled (influence coefficients, their columns and signs, the matrix-vector product)
