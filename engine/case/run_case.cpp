@@ -289,7 +289,7 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
                        " R (RMS) > wake.tolerance = " + std::to_string(cfg.wake.tolerance) + " after " +
                        std::to_string(g.iterations) + " relaxations (wake.max_iterations); " +
                        (cfg.wake.far_wake_trailers == 0
-                            ? "with the far wake's inboard sheet (wake.far_wake_trailers = 8) hover, "
+                            ? "with the far wake's inboard sheet (wake.far_wake_trailers = 16) hover, "
                               "mu = 0.05 and 0.15 converge relaxed and mu = 0.10 marched (README, "
                               "\"Free wake: the far wake's inboard sheet\"); "
                             : "") +
