@@ -73,6 +73,7 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
   po.samples_per_rev = cfg.solver.steps_per_rev;
   po.max_revolutions = cfg.solver.max_revolutions;
   po.tolerance = cfg.solver.periodic_tol;
+  po.inflow_relaxation = cfg.solver.inflow_relaxation;
   res.periodic_tolerance = po.tolerance;
   dynamics::PeriodicOptions po_trim = po;  // trim residuals use mean loads only
   po_trim.check_harmonics = false;

@@ -138,8 +138,9 @@ struct SolverConfig {
   double periodic_tol = 1e-4;  // rev-to-rev change of hub-load harmonics (relative)
   double trim_tol = 1e-4;      // trim residual norm (nondimensional)
   int max_trim_iterations = 30;
-  double max_case_seconds = 0.0;  // wall-clock limit of one case, s (0: none); past it the case fails
-  double trim_relaxation = 1.0;   // seed C.37
+  double max_case_seconds = 0.0;   // wall-clock limit of one case, s (0: none); past it the case fails
+  double trim_relaxation = 1.0;    // seed C.37
+  double inflow_relaxation = 1.0;  // under-relaxation of the inflow state between revolutions
 };
 
 // Trailing-edge actuation on a blade segment (seed ch. 3, 5.3, 5.4, 6.3): pulsed jets (afc) or a

@@ -203,6 +203,11 @@ PeriodicResult PeriodicSolver::solve(const Controls& controls, std::vector<doubl
       res.converged = true;
       break;
     }
+    // The circulation-inflow loop of a free wake with small cores has a gain the mixing does not hold
+    // (solver.inflow_relaxation): the inflow state is under-relaxed first. Its fixed point is the same.
+    if (opt.inflow_relaxation != 1.0)
+      for (int i = 0; i < ni; ++i)
+        inflow_next[i] = inflow_state_[i] + opt.inflow_relaxation * (inflow_next[i] - inflow_state_[i]);
     // The next revolution starts from the mixed state (not after the first revolution: from a cold
     // start its transient would dominate the history).
     if (rev >= 1) {

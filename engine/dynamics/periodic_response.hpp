@@ -27,6 +27,9 @@ struct PeriodicOptions {
   bool check_harmonics = true;
   // Anderson acceleration of the revolution map (0 = plain revolution-by-revolution iteration).
   int acceleration_depth = 6;
+  // Under-relaxation beta of the inflow state from one revolution to the next, before the mixing:
+  // s <- s + beta (s_new - s); 1: none (solver.inflow_relaxation).
+  double inflow_relaxation = 1.0;
 };
 
 // Azimuth x station fields over the last revolution, row-major [sample * stations + station].

@@ -4,8 +4,8 @@
 # its fore-aft gradient is positive and of Drees' size, the hub loads are converged in the wake's
 # azimuth step, docs/case-output.md describes every wake field and file column written, and
 # scripts/plot_wake.py draws the files; the time-marched wake agrees with the relaxed one, a
-# near-wake sheet of half a chord converges too, and so does a trimmed hover with the far wake's
-# inboard sheet.
+# near-wake sheet of half a chord converges too (a quarter chord with solver.inflow_relaxation), and
+# so does a trimmed hover with the far wake's inboard sheet.
 # References: Glauert's momentum relation lambda_i = C_T / (2 sqrt(mu^2 + lambda^2)); Drees'
 # kappa_x = 4/3 (1 - cos chi - 1.8 mu^2) / sin chi, tan chi = mu / lambda (Leishman, ch. 3).
 # Usage: bash free_wake.sh /path/to/rotorsweep /path/to/repo
@@ -223,6 +223,28 @@ from glauert import induced_over_glauert
 d = json.load(open(sys.argv[1]))
 assert d["converged"], d["reason"]
 assert abs(induced_over_glauert(d) - 1) < 0.15, induced_over_glauert(d)
+PY
+
+# solver.inflow_relaxation under-relaxes the circulation from one revolution to the next. Reference:
+# the periodic response does not depend on it, so at the defaults 0.5 reaches the case above by
+# another path (measured: J 0.2 % apart; bound 2 %). With it a near-wake sheet of a quarter chord
+# converges (it diverges within a periodic response without: the tip twist to 383 deg in 12
+# revolutions); its inflow against Glauert as above.
+"$BIN" case --set flight.mu=0.3 --set inflow.model=free_wake --set solver.inflow_relaxation=0.5 --json \
+  >"$TMP/beta.json" 2>"$TMP/errb" || fail "free wake with solver.inflow_relaxation = 0.5 exited $?: $(tail -3 "$TMP/errb")"
+"$BIN" case --set flight.mu=0.3 --set inflow.model=free_wake --set solver.inflow_relaxation=0.5 \
+  --set wake.sheet_core_chords=0.25 --json >"$TMP/sheet025.json" 2>"$TMP/errq" \
+  || fail "free wake with a 0.25-chord sheet and solver.inflow_relaxation = 0.5 exited $?: $(tail -3 "$TMP/errq")"
+$PY - "$TMP/case.json" "$TMP/beta.json" "$TMP/sheet025.json" "$TMP" <<'PY' || fail "solver.inflow_relaxation"
+import json, sys
+sys.path.insert(0, sys.argv[4])
+from glauert import induced_over_glauert
+full, half, sheet = (json.load(open(f)) for f in sys.argv[1:4])
+for d in (half, sheet):
+    assert d["converged"], d["reason"]
+Ja, Jb = full["hub"]["vibration_objective_nd"], half["hub"]["vibration_objective_nd"]
+assert abs(Jb / Ja - 1) < 0.02, ("J", Ja, Jb)
+assert abs(induced_over_glauert(sheet) - 1) < 0.15, induced_over_glauert(sheet)
 PY
 
 # A trimmed hover converges with the far wake's inboard sheet (wake.far_wake_trailers = 8; with the

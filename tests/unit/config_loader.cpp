@@ -62,7 +62,7 @@ namespace {
   X(control, q_my) X(control, q_mz)                                                                      \
   X(solver, rtol) X(solver, atol) X(solver, steps_per_rev) X(solver, max_revolutions)                    \
   X(solver, periodic_tol) X(solver, trim_tol) X(solver, max_trim_iterations) X(solver, max_case_seconds)                             \
-  X(solver, trim_relaxation)
+  X(solver, trim_relaxation) X(solver, inflow_relaxation)
 // clang-format on
 
 bool same_bits(double a, double b) {
@@ -146,6 +146,7 @@ CaseConfig everything_changed() {
   RS_CASE_FIELDS(RS_PERTURB)
 #undef RS_PERTURB
   c.solver.steps_per_rev = 80;        // a multiple of the 5 blades
+  c.solver.inflow_relaxation = 0.5;   // its default is its upper bound
   c.blade.torsion_stiffness.reset();  // and keep one optional unset
   return c;
 }
