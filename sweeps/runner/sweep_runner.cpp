@@ -34,6 +34,7 @@
 #include "sweeps/runner/sensitivity_runs.hpp"
 #include "sweeps/runner/sensitivity_schema.hpp"
 #include "sweeps/runner/stop_signals.hpp"
+#include "sweeps/spec/case_cost.hpp"
 
 namespace rs::runner {
 namespace {
@@ -144,8 +145,9 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
   auto stopping = [&] { return stop_requested() || io_stop; };
 
   // Cases of one prerequisite run together, after it; case ids stay the plan's (the writer writes by
-  // id), only the order of execution changes.
+  // id), only the order of execution changes. The groups start costliest first (case_cost.hpp).
   const sweep::PrerequisiteGroups groups = sweep::group_by_prerequisite(plan, to_run);
+  const std::vector<std::size_t> group_order = sweep::costliest_first(plan, groups);
   // Messages are plain pointers and indices (trivially copyable), so that TBB's copies of them are
   // not instrumented accesses a ThreadSanitizer build would report (tsan_annotations.hpp). The
   // prerequisites live in `held` until the run ends; an outcome is owned by the writer once it
@@ -167,11 +169,12 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
       fc.stop();
       return nullptr;
     }
+    const std::size_t group = group_order[next];
     auto p = std::make_shared<Prerequisite>();
-    p->first = groups.cases.data() + groups.starts[next];
-    p->last = groups.cases.data() + groups.starts[next + 1];
+    p->first = groups.cases.data() + groups.starts[group];
+    p->last = groups.cases.data() + groups.starts[group + 1];
     p->key = sweep::prerequisite_key(plan, sweep::point(plan, *p->first));
-    p->shared = groups.shared(next);
+    p->shared = groups.shared(group);
     p->runs_per_case = runs_per_case;
     ++next;
     held.push_back(p);
