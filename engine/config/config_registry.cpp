@@ -351,7 +351,7 @@ std::vector<KeyInfo> build_registry() {
       RS_KEY(integer, solver, max_trim_iterations, "1", {in(1), in(1000)}, "", "Cap on trim iterations"),
       RS_KEY(real, solver, max_case_seconds, "s", {in(0), in(1e6)}, "",
              "Wall-clock limit of one case (0: none); a case past it is recorded as failed"),
-      RS_KEY(real, solver, inflow_relaxation, "1", {ex(0), in(1)}, "", "Under-relaxation beta of the inflow state from one revolution of a periodic response to the next, before the Anderson mixing: s <- s + beta (s_new - s); 1: none. The periodic response it converges to does not depend on it. With the free wake's smaller cores the circulation-inflow loop's gain is more than the mixing holds and the response diverges within a periodic solve: at mu = 0.30, 0.5 converges near-wake sheet cores of 0.25 c and 0.25 converges 0.1 c (README, \"Free wake: the circulation's under-relaxation\")"),
+      RS_KEY(real, solver, inflow_relaxation, "1", {ex(0), in(1)}, "", "Under-relaxation beta of the inflow state from one revolution of a periodic response to the next, before the Anderson mixing: s <- s + beta (s_new - s); 1: none. The periodic response it converges to does not depend on it (the periodic tolerance is held by the change over beta). With the free wake's smaller cores the circulation-inflow loop's gain is more than the mixing holds and the response diverges within a periodic solve: at mu = 0.30, 0.5 converges near-wake sheet cores of 0.25 c and 0.25 converges 0.1 c (README, \"Free wake: the circulation's under-relaxation\")"),
       RS_KEY(real, solver, trim_relaxation, "1", {ex(0), ex(2)}, "", "Relaxation factor of the trim update (seed C.37); 1 takes the full step"),
       // clang-format on
   };

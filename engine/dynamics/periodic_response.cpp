@@ -198,6 +198,9 @@ PeriodicResult PeriodicSolver::solve(const Controls& controls, std::vector<doubl
     res.last_change = std::max(dz.head<6>().maxCoeff() / scale, dz[18] / scale);
     if (opt.check_harmonics)
       res.last_change = std::max(res.last_change, dz.segment<12>(6).maxCoeff() / hscale);
+    // An under-relaxed inflow moves by beta of its residual per revolution, and the loads with it:
+    // the change is measured as if unrelaxed, so the tolerance means what it means at beta = 1.
+    if (opt.inflow_relaxation != 1.0) res.last_change /= opt.inflow_relaxation;
     prev = z;
     if (rev + 1 >= opt.min_revolutions && res.last_change < opt.tolerance) {
       res.converged = true;

@@ -14,9 +14,10 @@ namespace rs::sweep {
 // A case's cost relative to a trimmed uniform-inflow case at low speed, from its advance ratio and
 // inflow model (axis values where they are axes, else the base configuration): an estimate, used only
 // to order the work, never to change it. 1 + (mu / 0.35)^7 was fitted to the per-case times of a
-// 12-case baseline sweep over mu = 0.15-0.40 (within 25 %, this VM: 0.38 s at 0.15, 1.47 s at 0.40);
-// a free wake costs ~5x (mu = 0.30: 1.9 s against 0.38 s). Not modelled: the free wake's slower
-// cases at mu <= 0.15, closed-loop updates, failing cases.
+// 12-case baseline sweep over mu = 0.15-0.40 (within 20 %, this VM, one thread: 0.24 s at 0.15,
+// 0.84 s at 0.40); a free wake costs ~5x at the same mu (0.30: 1.9 s against 0.38 s for `rotorsweep
+// case`). Not modelled: the free wake's slower cases at mu <= 0.15, closed-loop updates, failing
+// cases.
 double relative_case_cost(const Plan& plan, const CasePoint& point);
 
 // Indices of groups, costliest first (a group: its cases, and its prerequisite when shared, which

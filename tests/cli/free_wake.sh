@@ -227,7 +227,7 @@ PY
 
 # solver.inflow_relaxation under-relaxes the circulation from one revolution to the next. Reference:
 # the periodic response does not depend on it, so at the defaults 0.5 reaches the case above by
-# another path (measured: J 0.2 % apart; bound 2 %). With it a near-wake sheet of a quarter chord
+# another path (measured: J 0.3 % apart; bound 2 %). With it a near-wake sheet of a quarter chord
 # converges (it diverges within a periodic response without: the tip twist to 383 deg in 12
 # revolutions); its inflow against Glauert as above.
 "$BIN" case --set flight.mu=0.3 --set inflow.model=free_wake --set solver.inflow_relaxation=0.5 --json \

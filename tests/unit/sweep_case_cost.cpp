@@ -5,28 +5,20 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <fstream>
 #include <numeric>
 #include <string>
 #include <vector>
 
 #include "sweeps/spec/case_cost.hpp"
-#include "tests/support/scratch_path.hpp"
+#include "tests/support/sweep_plan_of.hpp"
 
 namespace rs::sweep {
 namespace {
 
 Plan plan_of(const std::string& text, const std::string& name = "cost.toml") {
-  const auto path = rs::test::scratch_path(name);
-  std::ofstream(path) << text;
-  return make_plan(load_sweep_spec(path.string()));
+  return rs::test::plan_of(text, name);
 }
-
-std::vector<std::size_t> all_ids(const Plan& p) {
-  std::vector<std::size_t> ids(p.size());
-  std::iota(ids.begin(), ids.end(), std::size_t{0});
-  return ids;
-}
+using rs::test::all_ids;
 
 // The largest finishing time when 2 workers take the jobs in this order, each the next as it frees.
 double makespan(const std::vector<double>& t, const std::vector<std::size_t>& order) {
@@ -55,32 +47,42 @@ TEST(CaseCost, TwoWorkersFinishSoonerCostliestFirst) {
               "cost_cw.toml");
   const auto g = group_by_prerequisite(p, all_ids(p));
   // Wall time of each case (s, 1 thread, this VM, case id = 6 i_CW + i_mu), from the sweep's cube.
-  const std::vector<double> t{0.407, 0.399, 0.540, 0.579, 0.670, 1.687,
-                              0.353, 0.457, 0.467, 0.529, 0.621, 1.263};
+  const std::vector<double> t{0.240, 0.234, 0.284, 0.353, 0.405, 0.920,
+                              0.234, 0.254, 0.261, 0.322, 0.397, 0.760};
   std::vector<std::size_t> plan_order(t.size());
   std::iota(plan_order.begin(), plan_order.end(), std::size_t{0});
   const double total = std::accumulate(t.begin(), t.end(), 0.0);
   const double lower = std::max(total / 2.0, *std::max_element(t.begin(), t.end()));
   const double lpt = makespan(t, costliest_first(p, g)), in_plan = makespan(t, plan_order);
-  // By hand: in plan order the last case (1.263 s) starts alone at 3.20 s and ends at 4.47 s, 12 %
-  // above the bound (3.99 s); in the estimated costliest-first order the workers end at 4.11 and 3.86 s.
-  EXPECT_NEAR(in_plan, 4.465, 1e-9);
-  EXPECT_NEAR(lpt, 4.114, 1e-9);
-  EXPECT_LE(lpt, (4.0 / 3.0 - 1.0 / 6.0) * lower);  // Graham's bound for m = 2 against OPT >= lower
+  // By hand: in plan order the last case (0.760 s) starts alone at 1.84 s and ends at 2.60 s, 11 %
+  // above the bound (2.33 s); in the estimated costliest-first order the workers end at 2.39 and
+  // 2.28 s.
+  EXPECT_NEAR(in_plan, 2.595, 1e-9);
+  EXPECT_NEAR(lpt, 2.388, 1e-9);
+  // Graham's bound for m = 2 against OPT >= lower (holds for the true times; the order here is from
+  // the estimate, so this checks the estimate orders these cases well enough).
+  EXPECT_LE(lpt, (4.0 / 3.0 - 1.0 / 6.0) * lower);
 }
 
-TEST(CaseCost, AFreeWakeCaseCostsMoreAndASharedPrerequisiteCounts) {
+TEST(CaseCost, AFreeWakeCaseCostsMore) {
   const Plan p =
       plan_of("[axes]\ninflow.model = [\"uniform\", \"free_wake\"]\nflight.mu = [0.3]\n", "cost_fw.toml");
-  EXPECT_GT(relative_case_cost(p, point(p, 1)), 4.0 * relative_case_cost(p, point(p, 0)));
-  // Two flight conditions, one with three cases (a shared prerequisite) and one with one: the shared
-  // group goes first even though its cases are at the lower mu.
-  const Plan q =
-      plan_of("[axes]\nflight.mu = [0.2, 0.3]\nblade.torsion_frequency = [3.17, 3.5, 4.0]\n", "cost_g.toml");
-  auto g = group_by_prerequisite(q, all_ids(q));
+  // By hand: 5 (1 + (0.3 / 0.35)^7) against 1 + (0.3 / 0.35)^7.
+  EXPECT_NEAR(relative_case_cost(p, point(p, 1)), 5.0 * relative_case_cost(p, point(p, 0)), 1e-12);
+}
+
+TEST(CaseCost, ASharedPrerequisiteCountsAsACaseMore) {
+  // Listed points: mu = 0.3 twice (a shared prerequisite), 0.35 once. A resume left one case of
+  // each: 0.3 costs 1.34 + 1.34 for its prerequisite, more than 0.35's 2.0 (by hand), so it goes
+  // first; without the prerequisite's share it would go last.
+  const Plan q = plan_of(
+      "[sampling]\nmethod = \"list\"\n[axes]\nflight.mu = [0.3, 0.3, 0.35]\n"
+      "blade.torsion_frequency = [3.17, 3.5, 3.17]\n",
+      "cost_list.toml");
+  const auto g = group_by_prerequisite(q, {1, 2});
   ASSERT_EQ(g.size(), 2u);
-  EXPECT_EQ(costliest_first(q, g), (std::vector<std::size_t>{1, 0}));  // mu = 0.3 first: equal sizes
-  g = group_by_prerequisite(q, {0, 1, 2, 3});  // a resume: three cases of 0.2 left, one of 0.3
+  ASSERT_TRUE(g.shared(0));
+  ASSERT_FALSE(g.shared(1));
   EXPECT_EQ(costliest_first(q, g), (std::vector<std::size_t>{0, 1}));
 }
 

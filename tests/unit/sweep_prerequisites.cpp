@@ -8,22 +8,15 @@
 #include <string>
 
 #include "sweeps/spec/prerequisites.hpp"
-#include "tests/support/scratch_path.hpp"
+#include "tests/support/sweep_plan_of.hpp"
 
 namespace rs::sweep {
 namespace {
 
 Plan plan_of(const std::string& text, const std::string& name = "prereq.toml") {
-  const auto path = rs::test::scratch_path(name);
-  std::ofstream(path) << text;
-  return make_plan(load_sweep_spec(path.string()));
+  return rs::test::plan_of(text, name);
 }
-
-std::vector<std::size_t> all_ids(const Plan& p) {
-  std::vector<std::size_t> ids(p.size());
-  for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = i;
-  return ids;
-}
+using rs::test::all_ids;
 
 std::vector<std::vector<std::size_t>> as_lists(const PrerequisiteGroups& g) {
   std::vector<std::vector<std::size_t>> out;
