@@ -96,11 +96,12 @@ void WakeLattice::build(const WakeShape& w, int j, const OwnWake& own) {
     if (w.far_trailers > 0 && !w.edges.empty()) {
       // Far wake with the inboard sheet spread over N + 1 bands between the root and the middle
       // node (header); the middle-tip ring as below.
-      const int N = w.far_trailers;
+      const int N = std::min(w.far_trailers, kMaxFarTrailers);
       // Line a (0: root, N + 1: middle) of row k: released at its radius and the blade's height
-      // there, plus the tip vortex's distortion in proportion to radius, ramped in over the first
-      // K_near ages of the far wake so that its first row is the near wake's last.
-      auto line = [&](int k, int a, double* p) {
+      // there, plus the share f of the tip vortex's distortion D of that row (proportion to radius,
+      // ramped in over the first K_near ages of the far wake so that its first row is the near
+      // wake's last).
+      auto line = [&](int k, int a, const double* D, double* p) {
         const int c = creation(k);
         const TrailStructure& st = w.structure[c];
         const double* zn = w.node_height.data() + static_cast<std::size_t>(c) * (M + 1);
@@ -111,11 +112,8 @@ void WakeLattice::build(const WakeShape& w, int j, const OwnWake& own) {
         const double span = st.node[m + 1] - st.node[m];
         const double t = span > 0.0 ? std::clamp((rho - st.node[m]) / span, 0.0, 1.0) : 0.0;
         released(k, rho, zn[m] + t * (zn[m + 1] - zn[m]), p);
-        double tip[3], marker[3];
-        released(k, st.node[M], zn[M], tip);
-        node(k, M, marker);
         const double f = rho / st.node[M] * std::min(1.0, static_cast<double>(k - Kn) / Kn);
-        for (int d = 0; d < 3; ++d) p[d] += f * (marker[d] - tip[d]);
+        for (int d = 0; d < 3; ++d) p[d] += f * D[d];
       };
       // Column of band a of row k: the station whose strip holds the band's centre, at most the
       // inner ring's station.
@@ -128,13 +126,17 @@ void WakeLattice::build(const WakeShape& w, int j, const OwnWake& own) {
         return c * M + std::min(i, st.src_inner);
       };
       auto outer = [&](int k) { return col(k, M - 1); };
-      std::vector<double>& p = line_buf_;
-      p.assign(static_cast<std::size_t>(2 * 3 * (N + 3)), 0.0);
-      double* row = p.data();                 // lines 0 .. N + 1 and the tip of row k
-      double* next = p.data() + 3 * (N + 3);  // the same of row k + 1
+      std::array<double, 2 * 3 * (kMaxFarTrailers + 3)> rows;
+      double* row = rows.data();                 // lines 0 .. N + 1 and the tip of row k
+      double* next = rows.data() + 3 * (N + 3);  // the same of row k + 1
       auto fill = [&](int k, double* r) {
-        for (int a = 0; a <= N + 1; ++a) line(k, a, r + 3 * a);
-        node(k, M, r + 3 * (N + 2));
+        double* tip = r + 3 * (N + 2);
+        node(k, M, tip);
+        double undistorted[3], D[3];
+        released(k, w.structure[creation(k)].node[M],
+                 w.node_height[static_cast<std::size_t>(creation(k)) * (M + 1) + M], undistorted);
+        for (int d = 0; d < 3; ++d) D[d] = tip[d] - undistorted[d];
+        for (int a = 0; a <= N + 1; ++a) line(k, a, D, r + 3 * a);
       };
       fill(Kn, row);
       for (int k = Kn; k <= K; ++k) {

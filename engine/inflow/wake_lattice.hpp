@@ -55,8 +55,9 @@ struct WakeShape {
   // Trailers of the inboard sheet kept in the far wake between the root and the middle node
   // (wake.far_wake_trailers; needs edges). 0: the rolled-up far wake above, every inboard trailed
   // vorticity in the root vortex (seed Figs. 4.4-4.5).
-  int far_trailers = 0;
+  int far_trailers = 0;  // at most kMaxFarTrailers
 };
+inline constexpr int kMaxFarTrailers = 16;  // wake.far_wake_trailers' upper bound
 
 // Which parts of the reference blade's own wake a lattice holds (the struct's defaults: all of it,
 // what the wake's markers see). The blade's stations see neither its bound vortex (they lie on it)
@@ -93,7 +94,6 @@ class WakeLattice {
   std::vector<double> ax_, ay_, az_, bx_, by_, bz_, core_, gamma_;
   std::vector<std::array<int, 2>> col_;
   std::vector<std::array<std::int8_t, 2>> sgn_;
-  std::vector<double> line_buf_;  // the far sheet's line points of two rows (build)
 };
 
 }  // namespace rs::inflow
