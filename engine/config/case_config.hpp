@@ -12,6 +12,7 @@ enum class TrimMode { propulsive, windtunnel };
 enum class InflowModel { uniform, linear, free_wake };
 enum class WakeCore { vatistas, scully };
 enum class WakeGeometry { relaxation, time_marching };
+enum class CirculationUpdate { fixed_point, newton };
 enum class IndicialSet { leishman_nguyen, jones };
 enum class ActuatorKind { none, afc, microflap };
 enum class ActuationSignal { square, harmonic };
@@ -96,16 +97,19 @@ struct WakeConfig {
   int turns = 4;                   // wake revolutions kept behind each blade
   double near_wake_deg = 30.0;     // extent of the inboard trailed and shed sheet (K_NW steps)
   WakeCore core = WakeCore::vatistas;
-  double core_radius_chords = 1.0;       // initial tip-vortex core radius r_c0 / c, E
-  double eddy_viscosity_factor = 50;     // delta of the Squire core growth, E
-  double kinematic_viscosity = 1.46e-5;  // m^2/s (ISA sea level), E
-  double sheet_core_chords = 1.0;        // core of the near-wake sheet, root and bound vortices / c, E
-  int far_wake_trailers = 0;             // inboard sheet trailers kept in the far wake (0: rolled up, seed)
+  double core_radius_chords = 1.0;        // initial tip-vortex core radius r_c0 / c, E
+  double eddy_viscosity_factor = 50;      // delta of the Squire core growth, E
+  double kinematic_viscosity = 1.46e-5;   // m^2/s (ISA sea level), E
+  double sheet_core_chords = 1.0;         // core of the near-wake sheet, root and bound vortices / c, E
+  int far_wake_trailers = 0;              // inboard sheet trailers kept in the far wake (0: rolled up, seed)
+  double lifting_line_core_chords = 0.0;  // own near wake unrolled with this core / c (0: rolled up, seed)
   bool own_shed_wake = false;  // a blade's stations see its own near-wake shed vorticity (wake_lattice.hpp)
   WakeGeometry geometry = WakeGeometry::relaxation;  // how each geometry update is solved
-  double relaxation = 0.75;                          // omega of the geometry relaxation
-  double tolerance = 1e-3;  // RMS change of the tip-vortex markers over the disk per relaxation, / R
-  int max_iterations = 60;  // geometry relaxations (each followed by a periodic solve)
+  // How each revolution's circulation updates the wake's (free_wake.hpp, state_from).
+  CirculationUpdate circulation_update = CirculationUpdate::fixed_point;
+  double relaxation = 0.75;  // omega of the geometry relaxation
+  double tolerance = 1e-3;   // RMS change of the tip-vortex markers over the disk per relaxation, / R
+  int max_iterations = 60;   // geometry relaxations (each followed by a periodic solve)
   double structure_tolerance = 2e-3;  // with dual-peak steps: structure held below this change, / R
   int structure_iterations = 500;     // relaxations that may rebuild the trailed structure (500: all)
   double dual_peak_threshold = 0.5;   // outboard negative peak / inboard peak above which: dual, E

@@ -386,6 +386,12 @@ void validate(const CaseConfig& c) {
                                " must be a multiple of 360 / wake.azimuth_step_deg = " + std::to_string(J) +
                                " (the wake samples the blade's circulation at whole steps)");
     }
+    // The lifting line's tip trailer 0.003 R from the last station gives the circulation-inflow loop a
+    // gain of 5 - 10, which the plain update does not hold: a trimmed hover diverged in 4 revolutions.
+    need(c.wake.lifting_line_core_chords == 0.0 || c.wake.circulation_update == CirculationUpdate::newton,
+         "wake.lifting_line_core_chords = " + num(c.wake.lifting_line_core_chords) +
+             " needs wake.circulation_update = \"newton\" (the unrolled near wake's loop gain near the "
+             "tip diverges under the fixed-point update)");
   }
 
   // The actuated segment lies on the part of the blade that carries airloads.

@@ -13,6 +13,7 @@ inflow::WakeSetup wake_setup(const RotorModel& m) {
   s.precone = m.precone;
   s.chord = 2.0 * m.semichord;
   s.viscosity = c.wake.kinematic_viscosity / (c.rotor.omega * c.rotor.radius * c.rotor.radius);
+  s.tip_mach = m.tip_mach;
   s.wake = c.wake;
   return s;
 }

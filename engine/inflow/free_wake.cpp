@@ -154,6 +154,30 @@ void FreeWakeInflow::state_from(const RevolutionRecord& rec, double* state) cons
       state[j * M + i] = rec.circulation[o];
       state[J * M + j * M + i] = rec.height[o];
     }
+  if (setup_.wake.circulation_update != CirculationUpdate::newton) return;
+  const Eigen::Index nc = static_cast<Eigen::Index>(J) * M;
+  Eigen::Map<Eigen::VectorXd> next(state, nc);
+  const Eigen::Map<const Eigen::VectorXd> used(state_.data(), nc);
+  const Eigen::VectorXd step = newton_.solve(next - used);
+  next = used + step;
+}
+
+void FreeWakeInflow::factor_newton() {
+  const int J = grid_.J, M = grid_.M;
+  const Eigen::Index nc = static_cast<Eigen::Index>(J) * M;
+  using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  Eigen::MatrixXd a = Eigen::Map<const Mat>(cn_.data(), nc, nc);
+  const double semichord = 0.5 * setup_.chord;
+  for (int j = 0; j < J; ++j)
+    for (int i = 0; i < M; ++i) {
+      const double ut = setup_.stations[i] + vx_ * std::sin(j * grid_.step);
+      const double mach = std::min(0.95, setup_.tip_mach * ut);
+      const double s = ut > 0.0 ? 2.0 * std::numbers::pi * semichord / std::sqrt(1.0 - mach * mach) : 0.0;
+      a.row(j * M + i) *= s;
+    }
+  a.diagonal().array() += 1.0;
+  newton_.compute(a);
+  newton_mu_ = vx_;
 }
 
 void FreeWakeInflow::set_flight(const FlightState& f) {
@@ -181,6 +205,7 @@ void FreeWakeInflow::update(const FlightState& flight, const double* state) {
     rebuild_influence();
     built_ = true;
   }
+  if (setup_.wake.circulation_update == CirculationUpdate::newton && !(newton_mu_ == vx_)) factor_newton();
   apply_influence();
 }
 
@@ -261,7 +286,10 @@ void FreeWakeInflow::rebuild_influence() {
   const kernels::VortexCore core = kernel_core(setup_.wake.core);
   for_each_step(J, [&](int j) {
     WakeLattice lattice;
-    lattice.build(shape, j, {.bound = false, .near_shed = setup_.wake.own_shed_wake});
+    lattice.build(shape, j,
+                  {.bound = false,
+                   .near_shed = setup_.wake.own_shed_wake,
+                   .lifting_line_core = setup_.wake.lifting_line_core_chords * setup_.chord});
     const std::size_t S = lattice.size();
     std::vector<double> px(M), py(M), pz(M), cx(M * S), cy(M * S), cz(M * S);
     const double psi = j * grid_.step;
@@ -291,6 +319,7 @@ void FreeWakeInflow::rebuild_influence() {
       }
     }
   });
+  newton_mu_ = NAN;
 }
 
 void FreeWakeInflow::apply_influence() {

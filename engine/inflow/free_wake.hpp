@@ -9,6 +9,14 @@
 //  - update(): the induced velocity at the stations at every wake step is a matrix-vector product
 //    q = C Gamma with the influence coefficients of the current geometry (4.34); between steps it is
 //    the trigonometric interpolant of the steps (smooth, exact rate).
+//  - state_from(): the revolution's circulation Gamma_rev, or, with wake.circulation_update =
+//    "newton", a Newton step from the circulation Gamma the revolution flew with,
+//    Gamma + (I + S C_n)^-1 (Gamma_rev - Gamma). The quasi-steady lifting line's Jacobian: a section
+//    whose downwash grows by d lambda loses d Gamma = -S d lambda of circulation, S = 2 pi b / beta
+//    (lift slope 2 pi / beta, beta = sqrt(1 - M^2) at the section's U_T = r + mu sin psi; 0 in
+//    reverse flow). The loop Gamma -> lambda -> Gamma has a gain of ~S Gamma-coefficient of the
+//    nearest trailer, ~S / (4 pi d) at a distance d inside no core: 5 - 10 at the tip station with
+//    cores below its spacing, which no mixing of the plain update holds. The fixed point is the same.
 //  - relax_geometry(): one relaxation of the tip vortices for the circulation of the last update.
 //    The marker velocities (free stream + every segment of every blade's wake, bound vortices
 //    included) are integrated in wake age with the five-point central difference of Bagai & Leishman
@@ -19,6 +27,7 @@
 // The marker velocities and C are computed per wake step in parallel (oneTBB, isolated: a case in a
 // sweep does not take other cases' work); each step writes only its own rows, so the result is the
 // same for any thread count.
+#include <Eigen/LU>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -102,6 +111,7 @@ class FreeWakeInflow final : public InflowModel {
   void march_geometry(std::vector<double>& nx, std::vector<double>& ny, std::vector<double>& nz) const;
   void rebuild_influence();
   void apply_influence();
+  void factor_newton();
   void fit_fourier();
 
   std::vector<int> order_;  // ascending station i is the caller's station order_[i]
@@ -115,7 +125,9 @@ class FreeWakeInflow final : public InflowModel {
   std::vector<double> edge_height_;  // the blade's height at the strip edges, [c * (M + 1) + m]
   std::vector<double> mx_, my_, mz_;
   std::vector<double> tip_core_;
-  std::vector<double> cn_, cx_, cy_;  // influence matrices, rows j * M + i, columns c * M + i
+  std::vector<double> cn_, cx_, cy_;             // influence matrices, rows j * M + i, columns c * M + i
+  Eigen::PartialPivLU<Eigen::MatrixXd> newton_;  // of I + S C_n (state_from), for newton_mu_
+  double newton_mu_ = NAN;                       // NaN: to be factored (C_n rebuilt)
   std::vector<double> qn_, qx_, qy_;
   std::vector<double> fourier_;  // [(component * (J/2 + 1) + h) * 2 M]: a_h over stations, then b_h
   bool built_ = false;

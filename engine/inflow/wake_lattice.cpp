@@ -52,31 +52,41 @@ void WakeLattice::build(const WakeShape& w, int j, const OwnWake& own) {
       if (k == 0) return own.bound;
       return own.near_shed || k >= Kn;
     };
+    auto edge_node = [&](int k, int m, double* p) {  // released at strip edge m (needs edges)
+      released(k, w.edges[m], w.edge_height[static_cast<std::size_t>(creation(k)) * (M + 1) + m], p);
+    };
+    // The reference blade's own near wake as a lifting line (OwnWake): rings of Gamma(c, i) between
+    // the strip edges, the small core on the first step of the trailers outboard of the peak.
+    const bool lifting_line = b == 0 && own.lifting_line_core > 0.0 && !w.edges.empty();
+    const int peak = w.structure[creation(0)].peak;
+    auto near_node = [&](int k, int m, double* p) { lifting_line ? edge_node(k, m, p) : node(k, m, p); };
+    auto near_col = [&](int k, int i) { return lifting_line ? creation(k) * M + i : col(k, i); };
+    auto trailer_core = [&](int k, int m) {
+      if (lifting_line) return k == 0 && m > peak ? own.lifting_line_core : w.sheet_core;
+      return m == M ? w.tip_core[k] : w.sheet_core;
+    };
     // Near wake: spanwise rows (the first is the bound vortex) and trailers.
     for (int k = 0; k <= Kn; ++k) {
       if (!spanwise(k)) continue;
       for (int i = 0; i < M; ++i) {
-        node(k, i, pa);
-        node(k, i + 1, pb);
-        add(pa, pb, w.sheet_core, k < Kn ? col(k, i) : 0, k < Kn ? 1 : 0, k >= 1 ? col(k - 1, i) : 0,
-            k >= 1 ? -1 : 0);
+        near_node(k, i, pa);
+        near_node(k, i + 1, pb);
+        add(pa, pb, w.sheet_core, k < Kn ? near_col(k, i) : 0, k < Kn ? 1 : 0,
+            k >= 1 ? near_col(k - 1, i) : 0, k >= 1 ? -1 : 0);
       }
     }
     for (int k = 0; k < Kn; ++k) {
       for (int m = 0; m <= M; ++m) {
-        node(k, m, pa);
-        node(k + 1, m, pb);
-        add(pa, pb, m == M ? w.tip_core[k] : w.sheet_core, m >= 1 ? col(k, m - 1) : 0, m >= 1 ? 1 : 0,
-            m < M ? col(k, m) : 0, m < M ? -1 : 0);
+        near_node(k, m, pa);
+        near_node(k + 1, m, pb);
+        add(pa, pb, trailer_core(k, m), m >= 1 ? near_col(k, m - 1) : 0, m >= 1 ? 1 : 0,
+            m < M ? near_col(k, m) : 0, m < M ? -1 : 0);
       }
     }
     // Near-wake dip rings (wake_structure.hpp): behind a strip outboard of the peak whose circulation
     // lies below the outboard envelope, a closed ring of Gamma_i - Gamma_envelope[i] between the
-    // strip's own edges, released from the blade like the sheet.
-    if (!w.edges.empty()) {
-      auto edge_node = [&](int k, int m, double* p) {
-        released(k, w.edges[m], w.edge_height[static_cast<std::size_t>(creation(k)) * (M + 1) + m], p);
-      };
+    // strip's own edges, released from the blade like the sheet (the lifting line has its own rings).
+    if (!w.edges.empty() && !lifting_line) {
       double qa[3], qb[3], qc[3], qd[3];
       for (int k = 0; k < Kn; ++k) {
         const TrailStructure& st = w.structure[creation(k)];

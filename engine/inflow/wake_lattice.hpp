@@ -50,7 +50,8 @@ struct WakeShape {
   std::span<const double> tip_core;     // core radius of a tip-vortex segment from age k to k + 1, K values
   double sheet_core = 0.0;              // core of all other segments
   // The strip edges (M + 1) and the blade's height there per creation step [c * (M + 1) + m]: the
-  // nodes of the near wake's dip rings (wake_structure.hpp, envelope).
+  // nodes of the near wake's dip rings (wake_structure.hpp, envelope) and of the lifting line's
+  // own near wake (OwnWake).
   std::span<const double> edges, edge_height;
   // Trailers of the inboard sheet kept in the far wake between the root and the middle node
   // (wake.far_wake_trailers; needs edges). 0: the rolled-up far wake above, every inboard trailed
@@ -70,9 +71,24 @@ inline constexpr int kMaxFarTrailers = 16;  // wake.far_wake_trailers' upper bou
 // in its outer wake leaves the shed wake to its 2-D inner solution in the same way (Theor. Comput.
 // Fluid Dyn. 35, 2021; their complete model, after Sclavounos, has shed vorticity in the outer
 // wake too).
+//
+// With a lifting-line core (> 0; wake.lifting_line_core_chords) the reference blade's own near
+// wake, as its stations see it, is not rolled up: a ring behind every strip of its own circulation
+// Gamma_i between the strips' edges, released from the blade (prescribed, the tip edge included), so
+// that each station sees the trailed vorticity Gamma_(i-1) - Gamma_i of each edge where it leaves the
+// blade: the tip edge's Gamma_(M-1) 0.003 R outboard of the last station. Rolled up, the tip vortex
+// leaves at the centroid of the outboard trailed vorticity, within a core radius of the outer
+// stations, and they see little of it: the circulation then peaks at the last station, with no tip
+// loss (README, "Free wake: the tip loss"). The small core is that of the first wake step of the
+// trailers outboard of the peak, what the seed's model rolls up at release (Weissinger's lifting line
+// has none); every other segment keeps the sheet's. Inboard, near the reverse-flow boundary, the
+// trailers' first step runs along the span through the stations (U_T ~ 0: the free stream along
+// the blade) and a small core there made the circulation-inflow loop singular (mu = 0.25). The far
+// wake, the other blades' wakes and the markers' view are unchanged.
 struct OwnWake {
   bool bound = true;
   bool near_shed = true;
+  double lifting_line_core = 0.0;  // by R; 0: the near wake rolled up as the other blades see it
 };
 inline constexpr OwnWake kWholeWake{};
 

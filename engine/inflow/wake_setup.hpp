@@ -15,6 +15,7 @@ struct WakeSetup {
   double precone = 0.0;                 // rad: the undeformed blade's height is r sin(precone)
   double chord = 0.055;                 // by R
   double viscosity = 1.4e-8;            // nu / (Omega R^2)
+  double tip_mach = 0.64;               // Omega R / a (wake.circulation_update = newton)
   WakeConfig wake;
 };
 

@@ -5,7 +5,8 @@
 # azimuth step, docs/case-output.md describes every wake field and file column written, and
 # scripts/plot_wake.py draws the files; the time-marched wake agrees with the relaxed one, a
 # near-wake sheet of half a chord converges too (a quarter chord with solver.inflow_relaxation), and
-# so does a trimmed hover with the far wake's inboard sheet.
+# so does a trimmed hover with the far wake's inboard sheet; with the lifting line's near wake it has
+# a tip loss and the induced power of momentum theory.
 # References: Glauert's momentum relation lambda_i = C_T / (2 sqrt(mu^2 + lambda^2)); Drees'
 # kappa_x = 4/3 (1 - cos chi - 1.8 mu^2) / sin chi, tan chi = mu / lambda (Leishman, ch. 3).
 # Usage: bash free_wake.sh /path/to/rotorsweep /path/to/repo
@@ -277,6 +278,45 @@ for x in sorted(load):
     assert 0.6 < ratio < 1.2, (x, ratio)
     checked += 1
 assert checked >= 5, checked
+PY
+
+# The tip loss (wake.lifting_line_core_chords with wake.circulation_update = "newton": README, "Free
+# wake: the tip loss"). References: ideal momentum theory's induced power T sqrt(T / (2 rho A)), the
+# lower bound of any rotor's (kappa >= 1; measured 0.98 here, 0.78 with the seed's rolled-up near
+# wake, run above); and Prandtl's tip-loss factor F = (2/pi) arccos(exp(-N_b (1 - r) / (2 lambda)))
+# at lambda = 0.05, whose ratio between the last station (0.997 R) and 0.961 R is 0.35 (measured
+# 0.43; rolled up the load peaks at the last station, ratio 1). Bounds: kappa 0.93-1.3 (below 0.85
+# for the rolled-up one), the last station's load below 0.6 of the largest.
+"$BIN" case --set flight.mu=0 --set inflow.model=free_wake --set wake.far_wake_trailers=8 \
+  --set wake.lifting_line_core_chords=0.01 --set wake.circulation_update=newton --json \
+  --loads-map "$TMP/tip_loads.csv" --inflow-map "$TMP/tip_inflow.csv" >"$TMP/tip.json" 2>"$TMP/errt" \
+  || fail "trimmed hover with the lifting line's near wake exited $?: $(tail -3 "$TMP/errt")"
+$PY - "$TMP" <<'PY' || fail "hover tip loss"
+import csv, json, math, sys
+tmp = sys.argv[1]
+R, chord, rho, a, omega, blades = 4.91, 0.27, 1.225, 340.3, 44.4, 4  # the built-in rotor and air
+def rows(f):
+    return list(csv.DictReader(l for l in open(f) if not l.startswith("#")))
+def hover(name):
+    d = json.load(open(f"{tmp}/{name}.json"))
+    assert d["converged"], d["reason"]
+    load, lam = {}, {}
+    for r in rows(f"{tmp}/{name}_loads.csv"):
+        load.setdefault(float(r["r_over_R"]), []).append(0.5 * rho * a * a * chord * float(r["M2Cn"]))
+    for r in rows(f"{tmp}/{name}_inflow.csv"):
+        lam.setdefault(round(float(r["r_over_R"]), 4), []).append(float(r["lambda_i"]))
+    x = sorted(load)
+    edges = [0.2] + [(p + q) / 2 for p, q in zip(x, x[1:])] + [1.0]
+    dT = [sum(load[s]) / len(load[s]) * (edges[i + 1] - edges[i]) for i, s in enumerate(x)]
+    lam_T = sum(t * sum(lam[round(s, 4)]) / len(lam[round(s, 4)]) for t, s in zip(dT, x)) / sum(dT)
+    kappa = lam_T / math.sqrt(d["CT"] / 2)  # induced power over ideal momentum theory's
+    tip_ratio = (dT[-1] / (edges[-1] - edges[-2])) / max(t / (e1 - e0) for t, e0, e1 in zip(dT, edges, edges[1:]))
+    return kappa, tip_ratio
+k_rolled, t_rolled = hover("hover")
+k_line, t_line = hover("tip")
+assert k_rolled < 0.85 and t_rolled > 0.99, ("rolled-up near wake", k_rolled, t_rolled)
+assert 0.93 < k_line < 1.3, ("lifting line: induced power over ideal", k_line)
+assert t_line < 0.6, ("lifting line: last station's load over the largest", t_line)
 PY
 
 if $PY -c "import matplotlib" 2>/dev/null; then

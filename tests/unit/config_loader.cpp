@@ -40,7 +40,7 @@ namespace {
   X(wake, azimuth_step_deg) X(wake, turns) X(wake, near_wake_deg) X(wake, core)                          \
   X(wake, core_radius_chords) X(wake, eddy_viscosity_factor) X(wake, kinematic_viscosity)                \
   X(wake, sheet_core_chords) X(wake, far_wake_trailers) X(wake, own_shed_wake)                           \
-  X(wake, geometry)                                                                                      \
+  X(wake, lifting_line_core_chords) X(wake, geometry) X(wake, circulation_update)                        \
   X(wake, relaxation) X(wake, tolerance) X(wake, max_iterations)                                         \
   X(wake, structure_tolerance) X(wake, structure_iterations) X(wake, dual_peak_threshold)                \
   X(fuselage, drag_coefficient) X(fuselage, x_cg) X(fuselage, z_cg) X(fuselage, x_ac)                    \
@@ -123,6 +123,9 @@ WakeCore perturb(WakeCore) {
 }
 WakeGeometry perturb(WakeGeometry) {
   return WakeGeometry::time_marching;
+}
+CirculationUpdate perturb(CirculationUpdate) {
+  return CirculationUpdate::newton;
 }
 IndicialSet perturb(IndicialSet) {
   return IndicialSet::jones;
@@ -368,6 +371,15 @@ TEST(ConfigLoader, CrossFieldChecksNameEveryKeyInvolved) {
             std::string::npos);
   EXPECT_EQ(load_case_config("", {"inflow.model=free_wake", "wake.azimuth_step_deg=5"}).wake.azimuth_step_deg,
             5.0);
+  // The lifting line's own near wake needs the Newton update of the circulation (free_wake.hpp).
+  EXPECT_NE(error_of([] {
+              load_case_config("", {"inflow.model=free_wake", "wake.lifting_line_core_chords=0.01"});
+            }).find("wake.lifting_line_core_chords = 0.01 needs wake.circulation_update = \"newton\""),
+            std::string::npos);
+  EXPECT_EQ(load_case_config("", {"inflow.model=free_wake", "wake.lifting_line_core_chords=0.01",
+                                  "wake.circulation_update=newton"})
+                .wake.lifting_line_core_chords,
+            0.01);
   // An intermediate state may be inconsistent: only the end result is validated.
   EXPECT_EQ(load_case_config("", {"rotor.blades=5", "solver.steps_per_rev=80"}).rotor.blades, 5);
   CaseConfig bad;
