@@ -19,6 +19,7 @@
 #include <type_traits>
 
 #include "results_schema/durable_files.hpp"
+#include "results_schema/hdf5_handle.hpp"
 #include "results_schema/space_reserve.hpp"
 
 namespace rs::cube {
@@ -31,37 +32,6 @@ constexpr const char* kNotAVariable = "This is a netCDF dimension but not a netC
 // hub loads, 2 KiB for a per-case f64.
 constexpr std::size_t kCasesPerChunk = 256;
 constexpr std::size_t kMetadataCacheBytes = 256 * 1024;
-
-// ---------------------------------------------------------------- RAII for hid_t
-class Hid {
- public:
-  using Closer = herr_t (*)(hid_t);
-  Hid() = default;
-  Hid(hid_t id, Closer c) : id_(id), close_(c) {}
-  Hid(const Hid&) = delete;
-  Hid& operator=(const Hid&) = delete;
-  Hid(Hid&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = H5I_INVALID_HID; }
-  Hid& operator=(Hid&& o) noexcept {
-    if (this != &o) {
-      reset();
-      id_ = o.id_;
-      close_ = o.close_;
-      o.id_ = H5I_INVALID_HID;
-    }
-    return *this;
-  }
-  ~Hid() { reset(); }
-  void reset() {
-    if (id_ >= 0 && close_) close_(id_);
-    id_ = H5I_INVALID_HID;
-  }
-  hid_t get() const { return id_; }
-  operator hid_t() const { return id_; }
-
- private:
-  hid_t id_ = H5I_INVALID_HID;
-  Closer close_ = nullptr;
-};
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw std::runtime_error("cube " + path + ": " + what);

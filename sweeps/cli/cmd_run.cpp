@@ -73,7 +73,17 @@ struct RunArgs {
   int threads = 0, retry = 0;
   double snapshot_s = runner::kDefaultSnapshotSeconds;
   bool resume = false, rerun_failed = false;
+  std::string shard;
 };
+
+// The cube of shard K of N when no -o names it: OUT.h5 -> OUT.shard-K-of-N.h5.
+std::string shard_cube_path(const std::string& cube, const sweep::ShardId& s) {
+  const std::string tag = ".shard-" + std::to_string(s.index) + "-of-" + std::to_string(s.count);
+  const std::size_t dot = cube.rfind('.');
+  const std::size_t slash = cube.rfind('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return cube + tag + ".h5";
+  return cube.substr(0, dot) + tag + cube.substr(dot);
+}
 
 }  // namespace
 
@@ -95,6 +105,10 @@ void register_run_commands(CLI::App& app, int argc, char** argv) {
   run->add_option("--snapshot-every", a->snapshot_s,
                   "seconds between readable copies of the cube (CUBE.snapshot) while it runs; 0: none")
       ->check(CLI::Range(0.0, 1e9));
+  run->add_option(
+      "--shard", a->shard,
+      "run shard K/N of the plan (K = 0 .. N-1; balanced by the plan's cost estimate; its own "
+      "cube, SPEC_OUTPUT.shard-K-of-N.h5 unless -o, and journal; join them with `rotorsweep merge`)");
   run->callback([a, cmdline] {
     const runner::StopSignals signals;  // from here on a stop signal is a stop (exit 10), not a death
     const bool builtin = a->spec.empty();
@@ -106,7 +120,17 @@ void register_run_commands(CLI::App& app, int argc, char** argv) {
       throw Exit(2, "--snapshot-every " + std::string(v) + ": 0 (none) or at least 0.1 s");
     }
     runner::RunOptions o;
-    o.cube = runner::resolve_output_path(a->cube.empty() ? plan.spec.output : a->cube);
+    if (!a->shard.empty()) {
+      try {
+        o.shard = sweep::parse_shard(a->shard);
+      } catch (const std::invalid_argument& e) {
+        throw Exit(2, e.what());
+      }
+    }
+    const std::string named = a->cube.empty() && o.shard ? shard_cube_path(plan.spec.output, *o.shard)
+                              : a->cube.empty()          ? plan.spec.output
+                                                         : a->cube;
+    o.cube = runner::resolve_output_path(named);
     check_not_an_input(a->events, "--events", plan, builtin ? std::string() : a->spec);
     check_not_an_input(o.cube, "the cube", plan, builtin ? std::string() : a->spec);
     o.threads = a->threads;
@@ -141,7 +165,14 @@ void register_run_commands(CLI::App& app, int argc, char** argv) {
   auto* pl =
       app.add_subcommand("plan", "print a sweep's cases, shared prerequisites, run time and cube size");
   pl->add_option("spec", a->spec, "sweep spec (TOML)")->required();
-  pl->callback([a] { std::printf("%s", sweep::describe_plan(load_plan(a->spec)).c_str()); });
+  auto shards = std::make_shared<int>(0);
+  pl->add_option("--shards", *shards, "also print how `run --shard K/N` splits the plan into N shards")
+      ->check(CLI::Range(1, sweep::kMaxShards));
+  pl->callback([a, shards] {
+    const sweep::Plan plan = load_plan(a->spec);
+    std::printf("%s", sweep::describe_plan(plan).c_str());
+    if (*shards > 0) std::printf("%s", sweep::describe_shards(plan, *shards).c_str());
+  });
 
   auto* in = app.add_subcommand("inspect", "print a cube's axes, completion, failures and summary numbers");
   in->add_option("cube", a->cube, "result cube (HDF5)")->required();

@@ -19,5 +19,6 @@ void register_keys_command(CLI::App& app);
 void register_rom_command(CLI::App& app);
 // run, validate, plan, inspect (argv is kept for the cube's provenance).
 void register_run_commands(CLI::App& app, int argc, char** argv);
+void register_merge_command(CLI::App& app, int argc, char** argv);
 
 }  // namespace rs::cli

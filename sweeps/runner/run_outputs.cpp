@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <random>
 #include <stdexcept>
@@ -117,6 +118,19 @@ std::string new_run_id() {
   const unsigned long long v = (static_cast<unsigned long long>(rd()) << 32) ^ rd();
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", v);
+  return buf;
+}
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+std::string host_name() {
+  char buf[256] = {0};
+  ::gethostname(buf, sizeof buf - 1);
   return buf;
 }
 

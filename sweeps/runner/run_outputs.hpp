@@ -66,5 +66,8 @@ std::string resolve_output_path(const std::string& cube);
 
 // A new run id: 16 hex digits from std::random_device (provenance only: no value depends on it).
 std::string new_run_id();
+// Provenance: the time now, "2026-12-25T11:41:49Z", and this machine's host name.
+std::string utc_now();
+std::string host_name();
 
 }  // namespace rs::runner

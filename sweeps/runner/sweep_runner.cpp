@@ -9,7 +9,6 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <deque>
 #include <filesystem>
 #include <map>
@@ -39,19 +38,6 @@
 namespace rs::runner {
 namespace {
 
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
-}
-
-std::string hostname() {
-  char buf[256] = {0};
-  ::gethostname(buf, sizeof buf - 1);
-  return buf;
-}
-
 cube::Schema study_schema(const sweep::Plan& plan) {
   switch (plan.spec.study) {
     case sweep::Study::open_loop:
@@ -67,6 +53,10 @@ cube::Schema study_schema(const sweep::Plan& plan) {
 }
 
 }  // namespace
+
+std::string shard_fingerprint(const std::string& plan_fingerprint, const sweep::ShardId& shard) {
+  return plan_fingerprint + "/shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count);
+}
 
 int run(const sweep::Plan& plan, const RunOptions& opt) {
   namespace flow = oneapi::tbb::flow;
@@ -100,6 +90,7 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
       files += (files.empty() ? "" : ", ") + ("the list file '" + plan.spec.list_file + "'");
     request.plan_inputs = files.empty() ? "the spec or the engine version"
                                         : "the spec, the engine version or a file it names (" + files + ")";
+    if (opt.shard) request.plan_inputs += ", or --shard";
   }
   request.plan_size = plan.size();
   request.schema = study_schema(plan);
@@ -107,15 +98,27 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
   cube::Provenance& prov = request.provenance;
   prov.config_toml = plan.spec.text;
   prov.cmdline = opt.cmdline;
-  prov.host = hostname();
+  prov.host = host_name();
   prov.started_utc = utc_now();
   prov.engine_version = kVersion;
   prov.git_revision = kGitRevision;
   prov.libraries = std::string("oneTBB ") + TBB_runtime_version() + "; kernels " + kernels::kernel_arch();
-  prov.plan_fingerprint = plan.fingerprint;
+  prov.plan_fingerprint = opt.shard ? shard_fingerprint(plan.fingerprint, *opt.shard) : plan.fingerprint;
   // The spec text is in /provenance/config_toml; the base configuration every point started from,
   // fully resolved (every key), goes beside it.
   prov.attributes = {{"resolved_base_toml", to_toml(plan.base)}};
+  // A shard's cases (all of the plan's without --shard).
+  std::vector<bool> mine(plan.size(), !opt.shard);
+  std::size_t shard_size = plan.size();
+  if (opt.shard) {
+    const sweep::ShardPartition part = sweep::partition_shards(plan, opt.shard->count);
+    const auto& ids = part.cases[static_cast<std::size_t>(opt.shard->index)];
+    for (const std::size_t id : ids) mine[id] = true;
+    shard_size = ids.size();
+    prov.attributes.push_back(
+        {"shard", std::to_string(opt.shard->index) + "/" + std::to_string(opt.shard->count)});
+    prov.attributes.push_back({"shard_cases", std::to_string(shard_size)});
+  }
 
   RunOutputs outputs = open_outputs(request);
   for (const auto& note : outputs.notes) std::fprintf(stderr, "rotorsweep: %s\n", note.c_str());
@@ -127,6 +130,7 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
   to_run.reserve(plan.size());
   std::size_t already = 0;
   for (std::size_t id = 0; id < plan.size(); ++id) {
+    if (!mine[id]) continue;
     const auto it = outputs.committed.find(id);
     if (it == outputs.committed.end())  // --rerun-failed: its failures are no longer committed
       to_run.push_back(id);
@@ -137,7 +141,7 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
   int threads = opt.threads > 0 ? opt.threads : plan.spec.threads;
   if (threads <= 0) threads = oneapi::tbb::info::default_concurrency();
   oneapi::tbb::global_control gc(oneapi::tbb::global_control::max_allowed_parallelism, threads);
-  Progress progress(plan.size(), already, outputs.events.get());
+  Progress progress(shard_size, already, outputs.events.get());
   // An output that cannot be written (a full disk): the intake and the solvers stop as after a
   // signal, the writer takes no more, and the run ends with what was committed (exit 2).
   std::atomic<bool> io_stop{false};
@@ -384,7 +388,7 @@ int run(const sweep::Plan& plan, const RunOptions& opt) {
     } catch (const cube::CubeIoError&) {
     }
     progress.summary("stopped");
-    const std::string committed = std::to_string(progress.committed()) + " of " + std::to_string(plan.size());
+    const std::string committed = std::to_string(progress.committed()) + " of " + std::to_string(shard_size);
     throw cube::CubeIoError(
         std::string(io_error->what()) + "\n" +
             (whole ? committed + " cases are committed in '" + opt.cube +

@@ -6,9 +6,11 @@
 //   -> writer (serial: cube, flush, journal, progress) -> decrements of both limiters.
 // A failing case is recorded with its reason and NaN outputs; the others go on. SIGTERM, SIGINT and
 // SIGUSR1 stop the intake: in-flight cases finish and are committed, then run() returns kInterrupted.
+#include <optional>
 #include <string>
 
 #include "sweeps/spec/plan.hpp"
+#include "sweeps/spec/shard_partition.hpp"
 
 namespace rs::runner {
 
@@ -30,7 +32,15 @@ struct RunOptions {
   // (seconds; 0: none). Removed when the run ends: the cube itself is readable then.
   double snapshot_s = kDefaultSnapshotSeconds;
   std::string cmdline;  // for provenance
+  // Shard K of N (shard_partition.hpp): only its cases are computed; the cube has the whole plan's
+  // layout, the other shards' cases pending, and its plan fingerprint names the shard
+  // (shard_fingerprint), so a resume takes only the same shard's cube and `rotorsweep merge` joins
+  // them.
+  std::optional<sweep::ShardId> shard;
 };
+
+// The fingerprint a shard's cube and journal carry: the plan's, then "/shard-K-of-N".
+std::string shard_fingerprint(const std::string& plan_fingerprint, const sweep::ShardId& shard);
 
 // Returns the process exit status: 0 finished (failed cases are in the cube), kExitInterrupted.
 // Throws std::invalid_argument for options or outputs it cannot take (run_outputs.hpp), and
