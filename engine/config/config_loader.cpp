@@ -45,6 +45,12 @@ bool is_table(std::string_view name) {
 }
 
 std::string unknown_key_message(std::string_view name) {
+  // A known dotted name that reached here was one quoted key: TOML reads "inflow.model" = ... as a
+  // key whose name contains a dot, not as the key model of the table inflow.
+  if (const auto dot = name.rfind('.'); dot != std::string_view::npos && find_key(name))
+    return "'\"" + std::string(name) + "\"' is one quoted key whose name contains a dot: write " +
+           std::string(name) + " = ... without the quotes, or " + std::string(name.substr(dot + 1)) +
+           " = ... under [" + std::string(name.substr(0, dot)) + "]";
   std::string msg = "unknown key '" + excerpt(name) + "'";
   if (const auto s = closest_key(name)) return msg + " (did you mean '" + std::string(*s) + "'?)";
   const auto dot = name.find('.');

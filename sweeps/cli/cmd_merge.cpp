@@ -37,7 +37,7 @@ void register_merge_command(CLI::App& app, int argc, char** argv) {
       throw Exit(2, e.what());
     }
     std::printf("%s", a->json ? rep.json().c_str() : rep.text().c_str());
-    if (rep.written) std::printf("%scube: %s\n", a->json ? "" : "", a->out.c_str());
+    if (rep.written && !a->json) std::printf("cube: %s\n", a->out.c_str());
     if (rep.exit_status() != 0)
       throw Exit(rep.exit_status(), rep.written
                                         ? "cases missing: written with them pending"

@@ -32,21 +32,6 @@ output = "rotorsweep-default.h5"
 "flight.mu" = [0.20, 0.25, 0.30, 0.35]
 )";
 
-// The plan of a spec, with the tables its base configuration names loaded once: a missing or malformed
-// table is a bad spec (naming the [base] line), not a failure of every case.
-sweep::Plan load_plan(const std::string& spec_path) {
-  try {
-    sweep::Plan plan = sweep::make_plan(sweep::load_sweep_spec(spec_path));
-    rs::check_table_files(plan.base, [&](std::string_view key) {
-      const auto it = plan.spec.base_where.find(std::string(key));
-      return it != plan.spec.base_where.end() ? it->second : spec_path + ": [base]";
-    });
-    return plan;
-  } catch (const std::invalid_argument& e) {
-    throw Exit(2, e.what());
-  }  // rs::ConfigError (file:line:col messages) reaches main, which exits with status 2
-}
-
 std::string default_spec_path() {
   const auto p = std::filesystem::temp_directory_path() / "rotorsweep-default-sweep.toml";
   std::ofstream(p) << kDefaultSpec;
@@ -76,16 +61,31 @@ struct RunArgs {
   std::string shard;
 };
 
+}  // namespace
+
+// The plan of a spec, with the tables its base configuration names loaded once: a missing or malformed
+// table is a bad spec (naming the [base] line), not a failure of every case.
+sweep::Plan load_checked_plan(const std::string& spec_path) {
+  try {
+    sweep::Plan plan = sweep::make_plan(sweep::load_sweep_spec(spec_path));
+    rs::check_table_files(plan.base, [&](std::string_view key) {
+      const auto it = plan.spec.base_where.find(std::string(key));
+      return it != plan.spec.base_where.end() ? it->second : spec_path + ": [base]";
+    });
+    return plan;
+  } catch (const std::invalid_argument& e) {
+    throw Exit(2, e.what());
+  }  // rs::ConfigError (file:line:col messages) reaches main, which exits with status 2
+}
+
 // The cube of shard K of N when no -o names it: OUT.h5 -> OUT.shard-K-of-N.h5.
-std::string shard_cube_path(const std::string& cube, const sweep::ShardId& s) {
+std::string shard_cube_name(const std::string& cube, const sweep::ShardId& s) {
   const std::string tag = ".shard-" + std::to_string(s.index) + "-of-" + std::to_string(s.count);
   const std::size_t dot = cube.rfind('.');
   const std::size_t slash = cube.rfind('/');
   if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return cube + tag + ".h5";
   return cube.substr(0, dot) + tag + cube.substr(dot);
 }
-
-}  // namespace
 
 void register_run_commands(CLI::App& app, int argc, char** argv) {
   auto a = std::make_shared<RunArgs>();
@@ -113,7 +113,7 @@ void register_run_commands(CLI::App& app, int argc, char** argv) {
     const runner::StopSignals signals;  // from here on a stop signal is a stop (exit 10), not a death
     const bool builtin = a->spec.empty();
     // The default job can be run again: it continues (or just reports) its own cube.
-    const sweep::Plan plan = load_plan(builtin ? default_spec_path() : a->spec);
+    const sweep::Plan plan = load_checked_plan(builtin ? default_spec_path() : a->spec);
     if (!std::isfinite(a->snapshot_s) || (a->snapshot_s != 0.0 && a->snapshot_s < 0.1)) {
       char v[32];
       std::snprintf(v, sizeof v, "%g", a->snapshot_s);
@@ -127,7 +127,7 @@ void register_run_commands(CLI::App& app, int argc, char** argv) {
         throw Exit(2, e.what());
       }
     }
-    const std::string named = a->cube.empty() && o.shard ? shard_cube_path(plan.spec.output, *o.shard)
+    const std::string named = a->cube.empty() && o.shard ? shard_cube_name(plan.spec.output, *o.shard)
                               : a->cube.empty()          ? plan.spec.output
                                                          : a->cube;
     o.cube = runner::resolve_output_path(named);
@@ -158,7 +158,7 @@ void register_run_commands(CLI::App& app, int argc, char** argv) {
   auto* val = app.add_subcommand("validate", "check a sweep spec without running it");
   val->add_option("spec", a->spec, "sweep spec (TOML)")->required();
   val->callback([a] {
-    const sweep::Plan plan = load_plan(a->spec);
+    const sweep::Plan plan = load_checked_plan(a->spec);
     std::printf("%s: valid, %zu cases\n", a->spec.c_str(), plan.size());
   });
 
@@ -169,7 +169,7 @@ void register_run_commands(CLI::App& app, int argc, char** argv) {
   pl->add_option("--shards", *shards, "also print how `run --shard K/N` splits the plan into N shards")
       ->check(CLI::Range(1, sweep::kMaxShards));
   pl->callback([a, shards] {
-    const sweep::Plan plan = load_plan(a->spec);
+    const sweep::Plan plan = load_checked_plan(a->spec);
     std::printf("%s", sweep::describe_plan(plan).c_str());
     if (*shards > 0) std::printf("%s", sweep::describe_shards(plan, *shards).c_str());
   });

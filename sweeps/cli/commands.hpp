@@ -5,6 +5,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "sweeps/spec/plan.hpp"
+#include "sweeps/spec/shard_partition.hpp"
+
 namespace rs::cli {
 
 struct Exit : std::runtime_error {
@@ -20,5 +23,12 @@ void register_rom_command(CLI::App& app);
 // run, validate, plan, inspect (argv is kept for the cube's provenance).
 void register_run_commands(CLI::App& app, int argc, char** argv);
 void register_merge_command(CLI::App& app, int argc, char** argv);
+void register_slurm_command(CLI::App& app);
+
+// The plan of a spec, with the tables its base configuration names checked (exit 2 naming the
+// [base] line), and the cube of shard K of N when no -o names it: OUT.h5 -> OUT.shard-K-of-N.h5
+// (cmd_run.cpp).
+sweep::Plan load_checked_plan(const std::string& spec_path);
+std::string shard_cube_name(const std::string& cube, const sweep::ShardId& s);
 
 }  // namespace rs::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   rs::cli::register_rom_command(app);
   rs::cli::register_run_commands(app, argc, argv);
   rs::cli::register_merge_command(app, argc, argv);
+  rs::cli::register_slurm_command(app);
   // A bad ROTORSWEEP_SIMD is refused before a command that computes starts (inside a sweep it would
   // fail every case). Help, the version and the commands that run no kernel (reading cubes and
   // specs, listing keys, the modes) do not look at it.
@@ -29,7 +30,8 @@ int main(int argc, char** argv) {
     if (a == "--help" || a == "-h" || a == "--version") computes = false;
     if (!command_seen && !a.empty() && a[0] != '-') {
       command_seen = true;
-      if (a == "keys" || a == "modes" || a == "validate" || a == "plan" || a == "inspect" || a == "merge")
+      if (a == "keys" || a == "modes" || a == "validate" || a == "plan" || a == "inspect" || a == "merge" ||
+          a == "slurm")
         computes = false;
     }
   }

@@ -245,6 +245,11 @@ TEST(ConfigLoader, UnknownKeysSuggestTheClosestOne) {
   // Wrong table, no table, unknown table, nothing close.
   EXPECT_NE(error_of([] { load_case_config("", {"rotor.mu=0.2"}); }).find("did you mean 'flight.mu'?"),
             std::string::npos);
+  // A quoted dotted key is one key named "flight.mu": say so, not "did you mean 'flight.mu'".
+  const auto quoted = write_file("quoted.toml", "\"flight.mu\" = 0.2\n");
+  EXPECT_EQ(error_of([&] { load_case_config(quoted, {}); }),
+            quoted + ":1:1: '\"flight.mu\"' is one quoted key whose name contains a dot: write flight.mu = ... "
+                     "without the quotes, or mu = ... under [flight]");
   const auto top = write_file("top.toml", "mu = 0.2\n");
   EXPECT_EQ(error_of([&] { load_case_config(top, {}); }),
             top + ":1:1: unknown key 'mu' (did you mean 'flight.mu'?)");
