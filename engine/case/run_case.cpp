@@ -294,6 +294,11 @@ CaseResult run_case(const CaseConfig& cfg, const CaseOptions& opt) {
                               "mu = 0.05 and 0.15 converge relaxed and mu = 0.10 marched (README, "
                               "\"Free wake: the far wake's inboard sheet\"); "
                             : "") +
+                       (cfg.wake.lifting_line_core_chords == 0.0
+                            ? "with the lifting line's near wake as well (wake.lifting_line_core_chords = "
+                              "0.05, wake.circulation_update = \"newton\") every mu from hover to 0.35 "
+                              "converges, mu = 0.10 marched (README, \"Free wake: the tip loss\"); "
+                            : "") +
                        (cfg.wake.geometry == WakeGeometry::relaxation
                             ? "a geometry that cycles may converge with wake.geometry = "
                               "\"time_marching\" or at a finer wake.azimuth_step_deg (README, "

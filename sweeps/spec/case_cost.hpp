@@ -16,8 +16,10 @@ namespace rs::sweep {
 // to order the work, never to change it. 1 + (mu / 0.35)^7 was fitted to the per-case times of a
 // 12-case baseline sweep over mu = 0.15-0.40 (within 20 %, this VM, one thread: 0.24 s at 0.15,
 // 0.84 s at 0.40); a free wake costs ~5x at the same mu (0.30: 1.9 s against 0.38 s for `rotorsweep
-// case`). Not modelled: the free wake's slower cases at mu <= 0.15, closed-loop updates, failing
-// cases.
+// case`), and the far wake's inboard sheet 1 + 0.22 N times that with N = wake.far_wake_trailers
+// (mu = 0.30, 2 threads: 1.8 s rolled up, 2.8 s at 4, 8.2 s at 16 trailers, README, "Free wake:
+// the far wake's inboard sheet"; the slope from the 16, 21 % high at 4). Not modelled: the free wake's slower cases at mu <= 0.15, closed-loop
+// updates, failing cases.
 double relative_case_cost(const Plan& plan, const CasePoint& point);
 
 // Indices of groups, costliest first (a group: its cases, and its prerequisite when shared, which

@@ -71,6 +71,18 @@ TEST(CaseCost, AFreeWakeCaseCostsMore) {
   EXPECT_NEAR(relative_case_cost(p, point(p, 1)), 5.0 * relative_case_cost(p, point(p, 0)), 1e-12);
 }
 
+TEST(CaseCost, TheFarWakesSheetCostsMore) {
+  // Measured (README, "Free wake: the far wake's inboard sheet"; mu = 0.30, 2 threads): 1.8 s rolled
+  // up, 2.8 s at 4 trailers and 8.2 s at 16; the estimate 1 + 0.22 N (its slope from the 16) gives
+  // 1.88 and 4.52 for measured ratios 1.56 and 4.56: 21 % high at 4, 1 % at 16. Bounds 25 % and 5 %.
+  const Plan p = plan_of(
+      "[base]\ninflow.model = \"free_wake\"\n[axes]\nwake.far_wake_trailers = [0, 4, 16]\nflight.mu = [0.3]\n",
+      "cost_sheet.toml");
+  const double rolled = relative_case_cost(p, point(p, 0));
+  EXPECT_NEAR(relative_case_cost(p, point(p, 1)) / rolled, 2.8 / 1.8, 0.25 * 2.8 / 1.8);
+  EXPECT_NEAR(relative_case_cost(p, point(p, 2)) / rolled, 8.2 / 1.8, 0.05 * 8.2 / 1.8);
+}
+
 TEST(CaseCost, ASharedPrerequisiteCountsAsACaseMore) {
   // Listed points: mu = 0.3 twice (a shared prerequisite), 0.35 once. A resume left one case of
   // each: 0.3 costs 1.34 + 1.34 for its prerequisite, more than 0.35's 2.0 (by hand), so it goes
