@@ -11,6 +11,7 @@
 #include "results_schema/cube.hpp"
 #include "results_schema/cube_reader.hpp"
 #include "sweeps/runner/run_outputs.hpp"
+#include "sweeps/runner/run_status.hpp"
 
 namespace rs::runner {
 namespace {
@@ -96,6 +97,11 @@ MergeReport merge_shards(const std::string& out, const std::vector<std::string>&
   std::vector<ShardName> names;
   MergeReport rep;
   for (const std::string& p : paths) {
+    // A shard still running holds its lock; with HDF5's file locking off (as on many cluster file
+    // systems) its cube would open half-written.
+    if (describe_run_in_progress(p))
+      throw std::invalid_argument("merge: '" + p + "' is being written by a run (rotorsweep inspect '" + p +
+                                  "' says which): merge once it has ended");
     cube::CubeReader r(p);
     const std::string f = r.attribute("plan_fingerprint");
     const auto n = parse_fingerprint(f);

@@ -4,12 +4,13 @@
 // for value (doubles as they are, integers exactly), so the merged cube's values are bit-identical
 // to a one-machine run's; its provenance lists the shards, their hosts and run ids.
 //
-// Checked before anything is written: every input is a shard cube (its plan fingerprint ends in
-// "/shard-K-of-N"), all of the same plan, N and schema, no shard given twice. Reported: the shards
-// not given, the cases no shard committed (missing), committed by more than one (duplicated: the
-// lowest shard's copy is taken) and recorded as failed. Without allow_missing, missing cases write
-// nothing; with it, the cube holds them pending (a `run --resume` of the whole plan cannot continue
-// it: it has no journal). The output is written aside (OUT.merging) and renamed into place.
+// Checked before anything is written: no run holds an input (its lock, output_lock.hpp), every
+// input is a shard cube (its plan fingerprint ends in "/shard-K-of-N"), all of the same plan, N and
+// schema, and no shard is given twice. Reported: the shards not given, the cases no shard committed
+// (missing), committed by more than one (duplicated: the lowest shard's copy is taken) and recorded
+// as failed. Without allow_missing, missing cases write nothing; with it, the cube holds them
+// pending (a `run --resume` of the whole plan cannot continue it: it has no journal). The output is
+// written aside (OUT.merging) and renamed into place.
 #include <cstddef>
 #include <string>
 #include <vector>

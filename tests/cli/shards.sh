@@ -3,8 +3,8 @@
 # (each shard computes its group's prerequisite again), merged, give the cube of the whole plan run
 # on one machine, bit for bit (every variable but the wall times); a merge with a shard missing
 # reports its cases (text and --json) and exits 3, writing nothing unless --allow-missing, which
-# leaves them pending; a shard given twice, a whole-plan cube, shards of another N and a resume of
-# another shard's cube are refused (exit 2). `plan --shards N` prints the split.
+# leaves them pending; a shard given twice, a whole-plan cube, shards of another N, a shard a run
+# still holds and a resume of another shard's cube are refused (exit 2). `plan --shards N` prints the split.
 # References: the one-machine run of the same spec; the partition's definition (each case once).
 # ctest label: sweep
 set -u
@@ -91,5 +91,19 @@ PY
 [ $? -eq 2 ] && grep -q "one of 2" mixed.err || fail "shards of another N: $(cat mixed.err)"
 "$BIN" run spec.toml --shard 4/4 >/dev/null 2>bad.err
 [ $? -eq 2 ] && grep -q "expected K/N" bad.err || fail "--shard 4/4: $(cat bad.err)"
-for f in twice.h5 whole2.h5 mixed.h5; do [ -e $f ] && fail "$f written"; done
+# A shard that a run still holds (its lock, as output_lock.hpp takes it) is not read.
+$PY - <<'PY' &
+import fcntl, time
+f = open("shards.shard-2-of-4.h5.lock", "a")
+fcntl.lockf(f, fcntl.LOCK_EX)
+open("locked", "w").close()
+time.sleep(2)
+PY
+holder=$!
+for i in $(seq 1 100); do [ -e locked ] && break; sleep 0.02; done
+"$BIN" merge busy.h5 shards.shard-{0,1,2,3}-of-4.h5 >/dev/null 2>busy.err
+st=$?
+wait $holder
+[ $st -eq 2 ] && grep -q "is being written by a run" busy.err || fail "a shard being written: exit $st, $(cat busy.err)"
+for f in twice.h5 whole2.h5 mixed.h5 busy.h5; do [ -e $f ] && fail "$f written"; done
 echo "shards: ok"
