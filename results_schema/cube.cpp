@@ -91,13 +91,6 @@ void limit_hdf5_free_lists() {
   H5set_free_list_limits(global, per_list, global, per_list, global, per_list);
 }
 
-Hid vl_string_type() {
-  Hid t(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(t, H5T_VARIABLE);
-  H5Tset_cset(t, H5T_CSET_UTF8);
-  return t;
-}
-
 Hid scalar_space() {
   return Hid(H5Screate(H5S_SCALAR), H5Sclose);
 }

@@ -13,15 +13,8 @@ namespace {
   throw std::runtime_error("cube " + path + ": " + what);
 }
 
-Hid vl_string() {
-  Hid t(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(t, H5T_VARIABLE);
-  H5Tset_cset(t, H5T_CSET_UTF8);
-  return t;
-}
-
 std::string read_scalar_string(hid_t obj, bool attribute) {
-  Hid t = vl_string();
+  Hid t = vl_string_type();
   char* p = nullptr;
   const herr_t rc = attribute ? H5Aread(obj, t, &p) : H5Dread(obj, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, &p);
   if (rc < 0) return {};
@@ -142,7 +135,7 @@ std::vector<std::string> CubeReader::strings(const Variable& v) const {
   Hid d = impl_->open(v);
   const std::size_t n = impl_->elements(v);
   std::vector<char*> raw(n, nullptr);
-  Hid t = vl_string();
+  Hid t = vl_string_type();
   if (H5Dread(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, raw.data()) < 0)
     fail(impl_->path, v.name + " does not read");
   std::vector<std::string> out(n);

@@ -1,5 +1,6 @@
 #pragma once
-// An HDF5 identifier that closes itself (RAII for hid_t): the cube writer's and reader's.
+// An HDF5 identifier that closes itself (RAII for hid_t), and the cube's string type: the cube
+// writer's and reader's.
 #include <hdf5.h>
 
 namespace rs::cube {
@@ -33,5 +34,13 @@ class Hid {
   hid_t id_ = H5I_INVALID_HID;
   Closer close_ = nullptr;
 };
+
+// The variable-length UTF-8 string type every string of a cube is written and read with.
+inline Hid vl_string_type() {
+  Hid t(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(t, H5T_VARIABLE);
+  H5Tset_cset(t, H5T_CSET_UTF8);
+  return t;
+}
 
 }  // namespace rs::cube
