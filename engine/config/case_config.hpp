@@ -12,6 +12,7 @@ enum class TrimMode { propulsive, windtunnel };
 enum class InflowModel { uniform, linear, free_wake };
 enum class WakeCore { vatistas, scully };
 enum class WakeGeometry { relaxation, time_marching };
+enum class WakeSelfInduction { segments, curved };
 enum class CirculationUpdate { fixed_point, newton };
 enum class IndicialSet { leishman_nguyen, jones };
 enum class ActuatorKind { none, afc, microflap };
@@ -105,6 +106,9 @@ struct WakeConfig {
   double lifting_line_core_chords = 0.0;  // own near wake unrolled with this core / c (0: rolled up, seed)
   bool own_shed_wake = false;  // a blade's stations see its own near-wake shed vorticity (wake_lattice.hpp)
   WakeGeometry geometry = WakeGeometry::relaxation;  // how each geometry update is solved
+  // The tip vortices' own curvature induction: the straight segments' (seed) or a curved filament's
+  // (engine/inflow/filament_curvature.hpp).
+  WakeSelfInduction self_induction = WakeSelfInduction::segments;
   // How each revolution's circulation updates the wake's (free_wake.hpp, state_from).
   CirculationUpdate circulation_update = CirculationUpdate::fixed_point;
   double relaxation = 0.75;  // omega of the geometry relaxation

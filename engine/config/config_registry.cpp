@@ -15,6 +15,7 @@ constexpr std::array<std::string_view, 3> kInflowNames{"uniform", "linear", "fre
 constexpr std::array<std::string_view, 2> kWakeCoreNames{"vatistas", "scully"};
 constexpr std::array<std::string_view, 2> kWakeGeometryNames{"relaxation", "time_marching"};
 constexpr std::array<std::string_view, 2> kCirculationUpdateNames{"fixed_point", "newton"};
+constexpr std::array<std::string_view, 2> kSelfInductionNames{"segments", "curved"};
 constexpr std::array<std::string_view, 2> kIndicialNames{"leishman_nguyen", "jones"};
 constexpr std::array<std::string_view, 3> kActuatorNames{"none", "afc", "microflap"};
 constexpr std::array<std::string_view, 2> kSignalNames{"square", "harmonic"};
@@ -34,6 +35,8 @@ constexpr std::span<const std::string_view> enum_names() {
     return kWakeGeometryNames;
   } else if constexpr (std::is_same_v<E, CirculationUpdate>) {
     return kCirculationUpdateNames;
+  } else if constexpr (std::is_same_v<E, WakeSelfInduction>) {
+    return kSelfInductionNames;
   } else if constexpr (std::is_same_v<E, IndicialSet>) {
     return kIndicialNames;
   } else if constexpr (std::is_same_v<E, ActuatorKind>) {
@@ -276,6 +279,7 @@ std::vector<KeyInfo> build_registry() {
       RS_KEY(real, wake, lifting_line_core_chords, "1", {in(0), in(1)}, "E", "Core radius / c of a blade's own near wake as its stations see it, not rolled up (a lifting line: a trailer of Gamma_(i-1) - Gamma_i at every strip edge, the tip edge's Gamma at the tip, wake.near_wake_deg long, wake_lattice.hpp). 0: the seed's near wake (Fig. 4.4), whose tip vortex leaves at the centroid of the outboard trailed vorticity, within a core radius of the outer stations, so the circulation has no tip loss. Other blades, the far wake and the markers see the rolled-up wake either way. Small cores need wake.circulation_update = newton (README, \"Free wake: the tip loss\"); default is an estimate"),
       RS_KEY(boolean, wake, own_shed_wake, "", "Whether a blade's own near-wake shed vorticity (the sheet's spanwise rows younger than wake.near_wake_deg) enters its induced velocity, as in the seed's near wake (Fig. 4.4). Default false: its near wake is then trailed vorticity only, since the section model's unsteady lags (Wagner's function) already account for the section's own shed wake. Counted twice, it made the marched wake at mu = 0.15 and 5 deg steps diverge within a periodic response. Other blades' near wakes, the far wake and the markers' velocities keep all of it (README, \"Free wake: what is measured\")"),
       RS_KEY(choice, wake, geometry, "", "How each geometry update between periodic solves is computed: relaxation (Bagai & Leishman's five-point scheme for the periodic geometry, seed 4.32) or time_marching (one revolution of the time-accurate wake, Heun's predictor-corrector along the markers' paths, from the current geometry). The same periodic wake by another scheme (mu = 0.2 - 0.35: J within 1 - 9 %); it converges at mu = 0.15, where the relaxation cycles at 10 deg (README, \"Free wake: time marching\"). wake.relaxation blends either"),
+      RS_KEY(choice, wake, self_induction, "", "How a tip vortex's own curvature moves it: segments (the straight segments' sum alone, seed 4.32: a marker's two segments induce nothing at it and the segment law damps every nearly collinear segment within sqrt(2 r_c / kappa) of it, so a ring moves at 0.41-0.64 of Saffman's speed at any resolution) or curved (those segments replaced by the circular arc through the marker and its neighbours and by Rosenhead-Moore-regularised segments, delta chosen for the core's own swirl: a ring moves at Saffman's speed within 2.5 %; engine/inflow/filament_curvature.hpp, README \"Free wake: the curved tip vortex\"). Only the markers' velocities change, not the blades' inflow from a given geometry"),
       RS_KEY(choice, wake, circulation_update, "", "How each revolution's bound circulation updates the wake's within a periodic solve: fixed_point (the wake takes the revolution's circulation, seed 4.34) or newton (a Newton step on the circulation-inflow loop with the quasi-steady lifting line's Jacobian, Gamma <- Gamma + (I + S C)^-1 (Gamma_rev - Gamma), S = 2 pi b / sqrt(1 - M^2) the section's dGamma/dlambda, C the wake's influence matrix). The same fixed point; newton holds the loop's gain near the tip that small cores give (README, \"Free wake: the tip loss\")"),
       RS_KEY(real, wake, relaxation, "1", {ex(0), in(1)}, "", "Relaxation factor omega of the geometry: X <- X + omega (X_new - X). The converged answer does not depend on it (0.5 and 0.75 agree to 0.4 % on the 4/rev loads at wake.tolerance = 2e-4 R, mu = 0.2); at the default tolerance 0.75 converges in 10 - 13 relaxations at mu = 0.2 - 0.35 (0.5: 19 - 24)"),
       RS_KEY(real, wake, tolerance, "R", {ex(0), in(1)}, "", "Geometry converged when the RMS change of the tip-vortex markers in one relaxation is below this"),

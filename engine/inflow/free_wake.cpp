@@ -393,10 +393,13 @@ void FreeWakeInflow::relaxed_geometry(std::vector<double>& nx, std::vector<doubl
   std::vector<double> ux(nm), uy(nm), uz(nm);
   const WakeShape shape = current_shape();
   const kernels::VortexCore core = kernel_core(setup_.wake.core);
+  const std::span<const double> gamma =
+      std::span<const double>(state_).first(static_cast<std::size_t>(J) * grid_.M);
+  const bool curved = setup_.wake.self_induction == WakeSelfInduction::curved;
   for_each_step(J, [&](int j) {
     WakeLattice lattice;
     lattice.build(shape, j, kWholeWake);
-    lattice.strengths(std::span<const double>(state_).first(static_cast<std::size_t>(J) * grid_.M));
+    lattice.strengths(gamma);
     const std::size_t o = static_cast<std::size_t>(j) * (K + 1);
     std::fill_n(ux.begin() + o, K + 1, vx_);
     std::fill_n(uy.begin() + o, K + 1, vy_);
@@ -405,6 +408,11 @@ void FreeWakeInflow::relaxed_geometry(std::vector<double>& nx, std::vector<doubl
         core, lattice.segments(),
         {static_cast<std::size_t>(K + 1), mx_.data() + o, my_.data() + o, mz_.data() + o},
         {ux.data() + o, uy.data() + o, uz.data() + o});
+    if (curved) {
+      std::vector<double> line_gamma;
+      add_tip_vortex_curvature(shape, gamma, core, j, 0, K + 1, line_gamma, ux.data() + o, uy.data() + o,
+                               uz.data() + o);
+    }
   });
   // March in age (Bagai & Leishman's five-point central difference, dX/dpsi + dX/dphi = V at the cell
   // centre): X(j, k) = X(j - 1, k - 1) + h (V(j, k) + V(j - 1, k) + V(j, k - 1) + V(j - 1, k - 1)) / 4.
@@ -429,9 +437,9 @@ void FreeWakeInflow::march_geometry(std::vector<double>& nx, std::vector<double>
   nx = mx_, ny = my_, nz = mz_;
   WakeShape shape = current_shape();
   shape.mx = nx, shape.my = ny, shape.mz = nz;
-  march_tip_vortices(shape,
-                     std::span<const double>(state_).first(static_cast<std::size_t>(grid_.J) * grid_.M),
-                     kernel_core(setup_.wake.core), nx, ny, nz);
+  march_tip_vortices(
+      shape, std::span<const double>(state_).first(static_cast<std::size_t>(grid_.J) * grid_.M),
+      kernel_core(setup_.wake.core), setup_.wake.self_induction == WakeSelfInduction::curved, nx, ny, nz);
 }
 
 GeometryStep FreeWakeInflow::relax_geometry(const FlightState& flight) {

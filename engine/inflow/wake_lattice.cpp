@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/inflow/filament_curvature.hpp"
+
 namespace rs::inflow {
 
 void WakeLattice::add(const double* a, const double* b, double core, int col0, int sign0, int col1,
@@ -193,6 +195,23 @@ void WakeLattice::build(const WakeShape& w, int j, const OwnWake& own) {
     }
   }
   gamma_.assign(ax_.size(), 0.0);
+}
+
+void add_tip_vortex_curvature(const WakeShape& w, std::span<const double> gamma, kernels::VortexCore core,
+                              int j, int first, int count, std::vector<double>& line_gamma, double* u,
+                              double* v, double* wz) {
+  const WakeGrid& g = *w.grid;
+  const int J = g.J, K = g.K, M = g.M;
+  line_gamma.resize(K);
+  for (int k = 0; k < K; ++k) {
+    const int c = ((j - k) % J + J) % J;
+    line_gamma[k] = gamma[static_cast<std::size_t>(c) * M + w.structure[c].src[M - 1]];
+  }
+  const std::size_t o = static_cast<std::size_t>(j) * (K + 1);
+  const FilamentLine line{static_cast<std::size_t>(K), w.mx.data() + o,  w.my.data() + o, w.mz.data() + o,
+                          line_gamma.data(),           w.tip_core.data()};
+  add_curvature_induction(core, line, static_cast<std::size_t>(first), static_cast<std::size_t>(count), u, v,
+                          wz);
 }
 
 kernels::SegmentSet WakeLattice::segments() const {

@@ -112,4 +112,13 @@ class WakeLattice {
   std::vector<std::array<std::int8_t, 2>> sgn_;
 };
 
+// The curved filament's self-induction of the reference blade's tip vortex at step j
+// (wake.self_induction = "curved", filament_curvature.hpp), added to the velocities of its markers
+// of ages first .. first + count - 1 (the lattice's tip segments: age k to k + 1 carries the tip
+// vortex's circulation of its creation step, gamma[c M + src[M - 1]], core tip_core[k]). line_gamma:
+// scratch of K values.
+void add_tip_vortex_curvature(const WakeShape& w, std::span<const double> gamma, kernels::VortexCore core,
+                              int j, int first, int count, std::vector<double>& line_gamma, double* u,
+                              double* v, double* wz);
+
 }  // namespace rs::inflow

@@ -57,8 +57,9 @@ void march_markers(const WakeGrid& g, Velocity&& velocity, std::span<double> x, 
 }
 
 // Marches the markers of shape (whose mx, my, mz must view the same arrays as x, y, z) by one
-// revolution at the station circulations gamma[c * M + i].
+// revolution at the station circulations gamma[c * M + i]; curved: with the tip vortex's curvature
+// induction (add_tip_vortex_curvature, wake.self_induction = "curved").
 void march_tip_vortices(const WakeShape& shape, std::span<const double> gamma, kernels::VortexCore core,
-                        std::span<double> x, std::span<double> y, std::span<double> z);
+                        bool curved, std::span<double> x, std::span<double> y, std::span<double> z);
 
 }  // namespace rs::inflow

@@ -6,7 +6,7 @@
 # scripts/plot_wake.py draws the files; the time-marched wake agrees with the relaxed one, a
 # near-wake sheet of half a chord converges too (a quarter chord with solver.inflow_relaxation), and
 # so does a trimmed hover with the far wake's inboard sheet; with the lifting line's near wake it has
-# a tip loss and the induced power of momentum theory.
+# a tip loss and the induced power of momentum theory; the curved tip vortex descends further.
 # References: Glauert's momentum relation lambda_i = C_T / (2 sqrt(mu^2 + lambda^2)); Drees'
 # kappa_x = 4/3 (1 - cos chi - 1.8 mu^2) / sin chi, tan chi = mu / lambda (Leishman, ch. 3).
 # Usage: bash free_wake.sh /path/to/rotorsweep /path/to/repo
@@ -326,4 +326,23 @@ if $PY -c "import matplotlib" 2>/dev/null; then
 else
   echo "note: matplotlib missing, plot_wake.py not run"
 fi
+# The curved tip vortex (wake.self_induction = "curved", README "Free wake: the curved tip vortex"):
+# the case converges, and its tip vortex one revolution old lies lower than the straight segments'
+# (reference: the local induction of a curved filament runs along its binormal, downward for a
+# positive tip circulation turning clockwise from above; the segments miss 36-59 % of it,
+# tests/unit/inflow_filament_curvature.cpp). Measured 0.012 R lower (0.261 R against 0.249 R below
+# the release point); bound: lower by 0.002-0.05 R.
+"$BIN" case --set flight.mu=0.3 --set inflow.model=free_wake --set wake.self_induction=curved --json \
+  --wake "$TMP/wake_curved.csv" >"$TMP/curved.json" 2>"$TMP/errc" \
+  || fail "free-wake case with the curved tip vortex exited $?: $(tail -3 "$TMP/errc")"
+$PY - "$TMP/wake.csv" "$TMP/wake_curved.csv" <<'PY' || fail "the curved tip vortex"
+import csv, sys
+def drop(f, age=360.0):
+    rows = [r for r in csv.DictReader(l for l in open(f) if not l.startswith("#"))]
+    z = lambda a: [float(r["z_over_R"]) for r in rows if abs(float(r["age_deg"]) - a) < 1e-6]
+    return sum(z(age)) / len(z(age)) - sum(z(0.0)) / len(z(0.0))
+d = drop(sys.argv[2]) - drop(sys.argv[1])
+assert -0.05 < d < -0.002, ("curved minus segments, z at one revolution / R", d)
+PY
+
 echo "free_wake: ok"

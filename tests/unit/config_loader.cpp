@@ -40,7 +40,8 @@ namespace {
   X(wake, azimuth_step_deg) X(wake, turns) X(wake, near_wake_deg) X(wake, core)                          \
   X(wake, core_radius_chords) X(wake, eddy_viscosity_factor) X(wake, kinematic_viscosity)                \
   X(wake, sheet_core_chords) X(wake, far_wake_trailers) X(wake, own_shed_wake)                           \
-  X(wake, lifting_line_core_chords) X(wake, geometry) X(wake, circulation_update)                        \
+  X(wake, lifting_line_core_chords) X(wake, geometry) X(wake, self_induction)                            \
+  X(wake, circulation_update)                                                                            \
   X(wake, relaxation) X(wake, tolerance) X(wake, max_iterations)                                         \
   X(wake, structure_tolerance) X(wake, structure_iterations) X(wake, dual_peak_threshold)                \
   X(fuselage, drag_coefficient) X(fuselage, x_cg) X(fuselage, z_cg) X(fuselage, x_ac)                    \
@@ -123,6 +124,9 @@ WakeCore perturb(WakeCore) {
 }
 WakeGeometry perturb(WakeGeometry) {
   return WakeGeometry::time_marching;
+}
+WakeSelfInduction perturb(WakeSelfInduction) {
+  return WakeSelfInduction::curved;
 }
 CirculationUpdate perturb(CirculationUpdate) {
   return CirculationUpdate::newton;

@@ -111,7 +111,7 @@ TEST(WakeMarching, WithoutCirculationTheMarkersMoveWithTheFreeStream) {
   WakeShape shape = w.current_shape();
   shape.mx = x, shape.my = y, shape.mz = z;
   const std::vector<double> no_circulation(static_cast<std::size_t>(J) * w.grid().M, 0.0);
-  march_tip_vortices(shape, no_circulation, rs::kernels::VortexCore::vatistas, x, y, z);
+  march_tip_vortices(shape, no_circulation, rs::kernels::VortexCore::vatistas, false, x, y, z);
   for (int j = 0; j < J; ++j) {
     for (int k = 0; k <= K; ++k) {
       const std::size_t n = static_cast<std::size_t>(j) * (K + 1) + k;
