@@ -118,7 +118,9 @@ interrupt() {
   local attempt pid lines
   for attempt in 1 2 3 4 5 6 7 8 9 10; do
     rm -f "$3" "$3".*
-    "$BIN" run "$2" --threads 1 -o "$3" >/dev/null 2>&1 &
+    # At the lowest priority: these cases take ~0.1 s each, and under a loaded parallel ctest the
+    # polling below was descheduled for longer than the rest of the run (10 tries in a row).
+    nice -n 19 "$BIN" run "$2" --threads 1 -o "$3" >/dev/null 2>&1 &
     pid=$!
     for _ in $(seq 1 2000); do
       if [ -f "$3.journal" ]; then
@@ -136,24 +138,44 @@ interrupt() {
   fail "$3: the run finished before $1 could stop it (10 tries)"
 }
 
-# Kill -9 in the middle, resume, compare with the uninterrupted run.
-interrupt KILL spec.toml killed.h5 3 7
-"$BIN" run spec.toml --threads 2 -o killed.h5 --resume >/dev/null 2>&1 || fail "resume exited $?"
-$PY - <<'PY' || fail "resumed cube differs from the uninterrupted one"
+# The interrupted runs take a longer sweep than spec.toml: 30 cases of ~0.05 s, each mu one shared
+# prerequisite, an impossible mu among them. With 4-6 cases, under a loaded parallel ctest, the run
+# finished before a signal sent after its first commits could land (10 tries in a row).
+cat >long.toml <<TOML
+[sweep]
+name = "test-long"
+study = "baseline"
+[base]
+$(cheap_base)
+[axes]
+"flight.mu" = [0.15, 0.2, 0.25, 0.3, 2.0]
+"blade.torsion_frequency" = [3.17, 3.3, 3.5, 3.7, 3.9, 4.1]
+TOML
+"$BIN" run long.toml --threads 2 -o long.h5 >/dev/null 2>&1 || fail "run long.toml exited $?"
+same_as_long() {
+  $PY - "$1" <<'PY' || fail "$1: the resumed cube differs from the uninterrupted one"
+import sys
 import xarray as xr
-a, b = xr.open_dataset("t1.h5", engine="h5netcdf"), xr.open_dataset("killed.h5", engine="h5netcdf")
+a, b = xr.open_dataset("long.h5", engine="h5netcdf"), xr.open_dataset(sys.argv[1], engine="h5netcdf")
 for v in a.data_vars:
     if v != "wall_time_s":
         assert a[v].equals(b[v]), v
 PY
+}
+
+# Kill -9 in the middle (inside a prerequisite's cases), resume, compare with the uninterrupted run.
+interrupt KILL long.toml killed.h5 3 31
+"$BIN" run long.toml --threads 2 -o killed.h5 --resume >/dev/null 2>&1 || fail "resume exited $?"
+same_as_long killed.h5
 
 # A walltime warning (SIGUSR1, as Slurm's --signal sends) stops the intake: in-flight cases are
-# committed, the exit status is 10, and --resume completes the cube.
-interrupt USR1 spec.toml term.h5 2 7
+# committed, the exit status is 10, and --resume completes the cube, its failed cases included.
+interrupt USR1 long.toml term.h5 2 31
 [ $st -eq 10 ] || fail "SIGUSR1: exit $st, expected 10"
-"$BIN" run spec.toml -o term.h5 --resume >/dev/null 2>&1 || fail "resume after SIGUSR1 exited $?"
+"$BIN" run long.toml -o term.h5 --resume >/dev/null 2>&1 || fail "resume after SIGUSR1 exited $?"
 "$BIN" inspect term.h5 >inspect.txt || fail "inspect exited $?"
-grep -q "ok 4" inspect.txt && grep -q "failed 1\|failed 2" inspect.txt || fail "inspect: $(cat inspect.txt)"
+grep -q "ok 24 *failed 6" inspect.txt || fail "inspect: $(cat inspect.txt)"
+same_as_long term.h5
 
 # Shared prerequisites: a non-flight axis at two mu trims once per mu (two "prerequisite" events of
 # two cases each); the cases at the base torsion frequency are their prerequisite, bit for bit what the
@@ -209,15 +231,6 @@ b = xr.open_dataset("p1.h5", engine="h5netcdf")
 for v in ds.data_vars:
     if v != "wall_time_s":
         assert ds[v].equals(b[v]), v
-PY
-interrupt KILL prereq.toml pkilled.h5 2 5
-"$BIN" run prereq.toml --threads 2 -o pkilled.h5 --resume >/dev/null 2>&1 || fail "prereq resume exited $?"
-$PY - <<'PY' || fail "resumed prerequisite cube differs from the uninterrupted one"
-import xarray as xr
-a, b = xr.open_dataset("p1.h5", engine="h5netcdf"), xr.open_dataset("pkilled.h5", engine="h5netcdf")
-for v in a.data_vars:
-    if v != "wall_time_s":
-        assert a[v].equals(b[v]), v
 PY
 
 # A prerequisite that fails (3 revolutions are too few) fails the case that is it and leaves the other
