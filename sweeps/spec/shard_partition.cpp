@@ -41,7 +41,7 @@ ShardPartition partition_shards(const Plan& plan, int count) {
   double total = 0.0;
   for (std::size_t id = 0; id < plan.size(); ++id)
     total += cost[id] = relative_case_cost(plan, point(plan, id));
-  // A shared prerequisite costs about one of its cases (case_cost.hpp).
+  // A shared prerequisite costs prerequisite_cost_share of its cases (case_cost.hpp).
   struct Piece {
     std::size_t first, last;  // into groups.cases
     double cost;
@@ -54,7 +54,8 @@ ShardPartition partition_shards(const Plan& plan, int count) {
     if (a == b) continue;
     double c = 0.0;
     for (std::size_t k = a; k < b; ++k) c += cost[groups.cases[k]];
-    const double overhead = groups.shared(g) ? c / static_cast<double>(b - a) : 0.0;
+    const double overhead =
+        groups.shared(g) ? prerequisite_cost_share(plan) * c / static_cast<double>(b - a) : 0.0;
     const auto n =
         static_cast<std::size_t>(std::clamp(std::ceil((c + overhead) / share - 1e-9), 1.0,
                                             static_cast<double>(std::min<std::size_t>(b - a, count))));
