@@ -11,7 +11,7 @@
 #include "engine/dynamics/floquet.hpp"
 #include "engine/dynamics/rotor_inflow.hpp"
 #include "engine/inflow/free_wake.hpp"
-#include "engine/inflow/inflow_model.hpp"
+#include "engine/inflow/inflow.hpp"
 #include "engine/trim/trim_solver.hpp"
 
 namespace rs {

@@ -26,8 +26,7 @@ Pitch pitch(const RotorModel& m, const Controls& c, double x, double cs, double 
 
 }  // namespace
 
-CoupledRhs::CoupledRhs(const RotorModel& model, const inflow::InflowModel& inflow)
-    : m_(model), inflow_(inflow) {
+CoupledRhs::CoupledRhs(const RotorModel& model, const inflow::Inflow& inflow) : m_(model), inflow_(inflow) {
   const int na = m_.aero.n;
   qdd_.assign(m_.nq, 0.0);
   gen_.assign(m_.nq, 0.0);
@@ -172,7 +171,7 @@ void CoupledRhs::evaluate(double psi, const double* y, double* ydot, RootLoads* 
   }
   // cos and sin of Dual(psi, 1): their derivatives are -sin and cos.
   const Dual cos_psi(cps, -sps), sin_psi(sps, cps);
-  // The induced velocity at every station at once, with its exact azimuth rate (inflow_model.hpp).
+  // The induced velocity at every station at once, with its exact azimuth rate (inflow.hpp).
   inflow_.induced(psi, r_, induced_);
   const bool inplane = inflow_.has_inplane();
   for (int i = 0; i < na; ++i) {

@@ -9,7 +9,7 @@
 
 #include "engine/actuators/actuator_evaluator.hpp"
 #include "engine/dynamics/rotor_model.hpp"
-#include "engine/inflow/inflow_model.hpp"
+#include "engine/inflow/inflow.hpp"
 
 namespace rs::dynamics {
 
@@ -39,7 +39,7 @@ struct SectionSnapshot {
 
 class CoupledRhs {
  public:
-  CoupledRhs(const RotorModel& model, const inflow::InflowModel& inflow);
+  CoupledRhs(const RotorModel& model, const inflow::Inflow& inflow);
   void set_controls(const Controls& c) { controls_ = c; }
   const Controls& controls() const { return controls_; }
 
@@ -63,7 +63,7 @@ class CoupledRhs {
   void evaluate(double psi, const double* y, double* ydot, RootLoads* loads);
 
   const RotorModel& m_;
-  const inflow::InflowModel& inflow_;
+  const inflow::Inflow& inflow_;
   Controls controls_;
   // Workspace (station-major), sized once.
   std::vector<double> qdd_, gen_;

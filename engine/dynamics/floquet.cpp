@@ -36,7 +36,7 @@ double mode_frequency(const RotorModel& m, int j) {
 
 }  // namespace
 
-FloquetResult floquet_analysis(const RotorModel& m, const inflow::InflowModel& inflow, const Controls& c,
+FloquetResult floquet_analysis(const RotorModel& m, const inflow::Inflow& inflow, const Controls& c,
                                const std::vector<double>& y0, const FloquetOptions& opt) {
   const int n = m.state_size(), nq = m.nq;
   if (static_cast<int>(y0.size()) != n)
@@ -50,7 +50,7 @@ FloquetResult floquet_analysis(const RotorModel& m, const inflow::InflowModel& i
     CoupledRhs rhs;
     CvodeSolver cvode;
     std::vector<double> plus, minus;
-    Worker(const RotorModel& m, const inflow::InflowModel& inflow, const Controls& c, const FloquetOptions& o)
+    Worker(const RotorModel& m, const inflow::Inflow& inflow, const Controls& c, const FloquetOptions& o)
         : rhs(m, inflow),
           cvode(
               m.state_size(),

@@ -20,7 +20,7 @@
 
 #include "engine/dynamics/coupled_rhs.hpp"
 #include "engine/dynamics/rotor_model.hpp"
-#include "engine/inflow/inflow_model.hpp"
+#include "engine/inflow/inflow.hpp"
 
 namespace rs::dynamics {
 
@@ -52,7 +52,7 @@ struct FloquetOptions {
 
 // inflow: frozen, as the periodic solve left it (update() is not called). y0: the periodic state at
 // psi = 0 (PeriodicSolver::solve's y at convergence).
-FloquetResult floquet_analysis(const RotorModel& m, const inflow::InflowModel& inflow, const Controls& c,
+FloquetResult floquet_analysis(const RotorModel& m, const inflow::Inflow& inflow, const Controls& c,
                                const std::vector<double>& y0, const FloquetOptions& opt = {});
 
 }  // namespace rs::dynamics

@@ -10,7 +10,7 @@
 
 namespace rs::dynamics {
 
-PeriodicSolver::PeriodicSolver(const RotorModel& model, inflow::InflowModel& inflow, double rtol, double atol)
+PeriodicSolver::PeriodicSolver(const RotorModel& model, inflow::Inflow& inflow, double rtol, double atol)
     : m_(model),
       inflow_(inflow),
       rhs_(model, inflow),

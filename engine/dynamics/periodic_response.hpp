@@ -57,7 +57,7 @@ struct PeriodicResult {
 
 class PeriodicSolver {
  public:
-  PeriodicSolver(const RotorModel& model, inflow::InflowModel& inflow, double rtol, double atol);
+  PeriodicSolver(const RotorModel& model, inflow::Inflow& inflow, double rtol, double atol);
   // Starts from y (the state at psi = 0; on return the state after the last revolution) and from the
   // inflow state the last converged solve ended with (the model's initial state before any). A solve
   // that does not converge leaves the inflow state and the model as it found them.
@@ -70,10 +70,10 @@ class PeriodicSolver {
 
  private:
   const RotorModel& m_;
-  inflow::InflowModel& inflow_;
+  inflow::Inflow& inflow_;
   CoupledRhs rhs_;
   CvodeSolver cvode_;
-  std::vector<double> inflow_state_;  // the state the inflow model was last updated with (inflow_model.hpp)
+  std::vector<double> inflow_state_;  // the state the inflow model was last updated with (inflow.hpp)
 };
 
 }  // namespace rs::dynamics

@@ -18,7 +18,7 @@ inflow::WakeSetup wake_setup(const RotorModel& m) {
   return s;
 }
 
-std::unique_ptr<inflow::InflowModel> make_rotor_inflow(const RotorModel& m) {
+std::unique_ptr<inflow::Inflow> make_rotor_inflow(const RotorModel& m) {
   if (m.config.inflow.model != InflowModel::free_wake) return inflow::make_inflow(m.config.inflow.model);
   const inflow::WakeSetup s = wake_setup(m);
   return inflow::make_inflow(m.config.inflow.model, &s);

@@ -32,7 +32,7 @@
 #include <cmath>
 #include <vector>
 
-#include "engine/inflow/inflow_model.hpp"
+#include "engine/inflow/inflow.hpp"
 #include "engine/inflow/wake_lattice.hpp"
 #include "engine/inflow/wake_setup.hpp"
 #include "engine/inflow/wake_structure.hpp"
@@ -60,7 +60,7 @@ struct FreeWakeState {
   double descent = 0.0;
 };
 
-class FreeWakeInflow final : public InflowModel {
+class FreeWakeInflow final : public Inflow {
  public:
   explicit FreeWakeInflow(WakeSetup setup);
 

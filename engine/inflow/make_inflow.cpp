@@ -1,13 +1,13 @@
 #include <stdexcept>
 
 #include "engine/inflow/free_wake.hpp"
-#include "engine/inflow/inflow_model.hpp"
+#include "engine/inflow/inflow.hpp"
 #include "engine/inflow/linear_inflow.hpp"
 #include "engine/inflow/uniform_inflow.hpp"
 
 namespace rs::inflow {
 
-std::unique_ptr<InflowModel> make_inflow(::rs::InflowModel kind, const WakeSetup* wake) {
+std::unique_ptr<Inflow> make_inflow(::rs::InflowModel kind, const WakeSetup* wake) {
   switch (kind) {
     case ::rs::InflowModel::uniform:
       return std::make_unique<UniformInflow>();

@@ -1,5 +1,5 @@
 #pragma once
-#include "engine/inflow/inflow_model.hpp"
+#include "engine/inflow/inflow.hpp"
 
 namespace rs::inflow {
 

@@ -2,10 +2,7 @@
 # `rotorsweep case` from the outside: the JSON layout the README documents, exit statuses 0/2/3,
 # the loads map (written whole or not at all), the default job, and identical output on a rerun.
 set -u
-BIN="$1"
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "${2:-.}/tests/support/cli_test.sh"
 
 "$BIN" case --json --loads-map "$TMP/map.csv" >"$TMP/a.json" 2>"$TMP/err" || fail "case --json exited $?: $(cat "$TMP/err")"
 python3 - "$TMP/a.json" <<'PY' || fail "JSON layout"

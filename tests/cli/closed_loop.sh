@@ -5,10 +5,7 @@
 # discrete-jet rerun; an HHC case without an actuator is bad input (exit 2). Cheap tolerances as in
 # tests/unit/case_closed_loop.cpp, whose numbers (97.4 % continuous, 97.2 % discrete) are the reference.
 set -u
-BIN="$1"
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "${2:-.}/tests/support/cli_test.sh"
 common=(--set flight.mu=0.3 --set solver.periodic_tol=1e-3 --set solver.trim_tol=1e-3 --set control.hhc=classical)
 
 "$BIN" case --json "${common[@]}" --set actuator.kind=afc --set control.saturation_power_kw=0.1 \

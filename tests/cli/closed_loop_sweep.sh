@@ -8,11 +8,7 @@
 #  - --threads 1 and --threads 2 give the same cube values.
 # ctest label: sweep
 set -u
-BIN="$1"
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
-PY=/usr/bin/python3
+source "${2:-.}/tests/support/cli_test.sh"
 cd "$TMP"
 
 cat >cl.toml <<'TOML'
@@ -78,7 +74,6 @@ for v in ("control", "vibration_objective_nd", "trim"):
     assert np.array_equal(one[v].values, ds[v].values), v
 PY
 
-SRC="$2"
 $PY "$SRC/scripts/plot_closed_loop.py" cl.h5 --select hhc=classical -o cl >plot.out 2>plot.err ||
   fail "plot_closed_loop exited $?: $(cat plot.err)"
 for f in cl_saturation.png cl_signals.png; do

@@ -10,11 +10,8 @@
 # References: the holder's own pid and host; the cases its journal commits.
 # ctest label: sweep
 set -u
-BIN="$1"
-TMP=$(mktemp -d)
+source "${2:-.}/tests/support/cli_test.sh"
 trap 'kill -9 $(jobs -p) 2>/dev/null; rm -rf "$TMP"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
-PY=/usr/bin/python3
 . "$(dirname "${BASH_SOURCE[0]}")/../support/cheap_case.sh"
 export HDF5_USE_FILE_LOCKING=FALSE
 cd "$TMP"

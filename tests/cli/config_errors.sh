@@ -4,11 +4,7 @@
 # stderr and nothing on stdout.
 # Usage: bash config_errors.sh /path/to/rotorsweep /path/to/repo
 set -u
-BIN=$1
-SRC=${2:-.}
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "${2:-.}/tests/support/cli_test.sh"
 
 # ---- listings and generated files ----------------------------------------------------------------
 "$BIN" keys >"$TMP/list" 2>"$TMP/err" || fail "keys exited $?: $(cat "$TMP/err")"

@@ -11,10 +11,7 @@
 # kappa_x = 4/3 (1 - cos chi - 1.8 mu^2) / sin chi, tan chi = mu / lambda (Leishman, ch. 3).
 # Usage: bash free_wake.sh /path/to/rotorsweep /path/to/repo
 set -u
-BIN=$1
-SRC=${2:-.}
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
+source "${2:-.}/tests/support/cli_test.sh"
 # Glauert's induced inflow for a case's C_T, mu and shaft tilt, against the wake's disk mean.
 cat >"$TMP/glauert.py" <<'PY'
 import math
@@ -26,9 +23,6 @@ def induced_over_glauert(d):
         g = CT / (2 * math.sqrt(mu * mu + (lam_c + g) ** 2))
     return (d["inflow"]["lambda_mean"] - lam_c) / g
 PY
-fail() { echo "FAIL: $*" >&2; exit 1; }
-PY=python3
-[ -x /usr/bin/python3 ] && PY=/usr/bin/python3
 
 "$BIN" case --set inflow.model=uniform --wake "$TMP/w.csv" >/dev/null 2>"$TMP/err"
 [ $? -eq 2 ] || fail "--wake without the free wake must be exit 2"

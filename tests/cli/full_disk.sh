@@ -8,8 +8,7 @@
 #     equal to the same spec run on a roomy disk (the reference: run-to-run identity).
 # ctest label: sweep
 set -u
-BIN="$1"
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "${2:-.}/tests/support/cli_test.sh"
 if [ "${RS_FULL_DISK_INNER:-}" != 1 ]; then
   probe=$(mktemp -d)
   if mount -t tmpfs -o size=1m tmpfs "$probe" 2>/dev/null; then
@@ -24,14 +23,11 @@ if [ "${RS_FULL_DISK_INNER:-}" != 1 ]; then
   fail "cannot mount a small tmpfs (not root, and no user namespaces): this test needs one of them"
 fi
 
-TMP=$(mktemp -d)
 cleanup() {
   mountpoint -q "$TMP/disk" && umount "$TMP/disk"
   rm -rf "$TMP"
 }
 trap cleanup EXIT
-PY=/usr/bin/python3
-SRC=$(cd "${2:-.}" && pwd)
 . "$SRC/tests/support/fast_sweep.sh"
 cd "$TMP"
 mkdir disk

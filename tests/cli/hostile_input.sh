@@ -3,12 +3,7 @@
 # once hung, ran out of memory, echoed megabytes or exited 0 on nonsense; the reference is the
 # documented behaviour: exit 2, a message that names the file, line and key, in bounded time and size.
 set -u
-BIN="$1"
-SRC="${2:-.}"
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
-PY=/usr/bin/python3
+source "${2:-.}/tests/support/cli_test.sh"
 cd "$TMP"
 # Runs "$@" with a time limit; sets st (exit status) and keeps stderr in err.txt, stdout in out.txt.
 bounded() {

@@ -2,11 +2,7 @@
 # `rotorsweep modes`: frequency targets met, JSON clean on stdout, fan plot, bad targets -> exit 2.
 # Usage: bash modes.sh /path/to/rotorsweep /path/to/repo
 set -u
-BIN=$1
-SRC=${2:-.}
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "${2:-.}/tests/support/cli_test.sh"
 
 "$BIN" modes --json >"$TMP/modes.json" 2>"$TMP/err" || fail "modes --json exited $?: $(cat "$TMP/err")"
 python3 - "$TMP/modes.json" <<'PY' || fail "modes --json content"

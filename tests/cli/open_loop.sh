@@ -8,11 +8,7 @@
 #  - a re-trimmed case meets the trim target C_T = C_W again, as its baseline does;
 #  - the cube of --threads 1 equals that of --threads 2.
 set -u
-BIN="$1"
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
-PY=/usr/bin/python3
+source "${2:-.}/tests/support/cli_test.sh"
 cd "$TMP"
 
 cat >hold.toml <<'TOML'
@@ -95,7 +91,6 @@ assert np.all(r["trim_residual_nd"].values < 1e-3), r["trim_residual_nd"].values
 PY
 
 # The seed's Fig. 6.3 plots from the cube (PNG files, PNG signature).
-SRC="$2"
 $PY "$SRC/scripts/plot_open_loop.py" hold.h5 --select amplitude=0.5 -o hold >plot.out 2>plot.err ||
   fail "plot_open_loop exited $?: $(cat plot.err)"
 for f in hold_hub_planes.png hold_objective_power.png; do

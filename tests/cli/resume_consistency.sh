@@ -13,12 +13,7 @@
 #   - --retry and --threads out of range: exit 2 and nothing created.
 # ctest label: sweep
 set -u
-BIN="$1"
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
-PY=/usr/bin/python3
-SRC=$(cd "${2:-.}" && pwd)
+source "${2:-.}/tests/support/cli_test.sh"
 . "$SRC/tests/support/fast_sweep.sh"
 cd "$TMP"
 

@@ -4,9 +4,8 @@
 # analytic), and exit status 2 with file:line:col and nothing half-written on bad input.
 # Usage: bash rom.sh /path/to/rotorsweep /path/to/repo
 set -u
-BIN="$1"
-fail() { echo "FAIL: $*" >&2; exit 1; }
-tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
+source "${2:-.}/tests/support/cli_test.sh"
+tmp=$TMP
 
 # --- prml: 3 stages, period 26 clocks (seed app. A), 9 x (+1), 9 x (-1), 8 x 0 per period.
 "$BIN" rom prml >"$tmp/p.csv" || fail "prml"

@@ -2,9 +2,8 @@
 # `rotorsweep section`: CSV and JSON output, and exit status 2 with a message on bad values.
 # Usage: bash section.sh /path/to/rotorsweep /path/to/repo
 set -u
-BIN="$1"
-fail() { echo "FAIL: $*" >&2; exit 1; }
-tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
+source "${2:-.}/tests/support/cli_test.sh"
+tmp=$TMP
 
 "$BIN" section --motion pitch --mean-deg 5 --amp-deg 5 --k 0.1 --mach 0.3 >"$tmp/p.csv" || fail "pitch run"
 [ "$(head -1 "$tmp/p.csv")" = "s,alpha_deg,cl,cm,cd" ] || fail "CSV header"

@@ -8,11 +8,7 @@
 #  - --threads 1 and --threads 2 give the same T.
 # ctest label: sweep
 set -u
-BIN="$1"
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
-PY=/usr/bin/python3
+source "${2:-.}/tests/support/cli_test.sh"
 cd "$TMP"
 
 cat >sens.toml <<'TOML'

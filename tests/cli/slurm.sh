@@ -7,11 +7,7 @@
 # References: the one-machine run of the same spec.
 # ctest label: sweep
 set -u
-BIN="$1"
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
-PY=/usr/bin/python3
+source "${2:-.}/tests/support/cli_test.sh"
 . "$(dirname "${BASH_SOURCE[0]}")/../support/cheap_case.sh"
 cat >"$TMP/spec.toml" <<TOML
 [sweep]

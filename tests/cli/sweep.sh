@@ -7,11 +7,7 @@
 # References: the engine's own single-case output and the run-to-run identity.
 # ctest label: sweep
 set -u
-BIN="$1"
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
-PY=/usr/bin/python3
+source "${2:-.}/tests/support/cli_test.sh"
 
 # Cheap case settings (tests/support/cheap_case.sh) keep this test short: what is tested is the runner,
 # and the engine is the same. CHEAP is the [base] table of every spec here and the --set options of

@@ -6,11 +6,7 @@
 #   - editing a table, or the list file, between a run and its resume changes the plan: the resume is
 #     refused instead of mixing two models in one cube; the same bytes resume.
 set -u
-BIN="$1"
-SRC=$(cd "${2:-.}" && pwd)
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "${2:-.}/tests/support/cli_test.sh"
 cd "$TMP"
 cp "$SRC/data/afc_rom_reconstructed.csv" rom.csv
 

@@ -8,7 +8,7 @@
 
 #include "engine/config/config_loader.hpp"
 #include "engine/dynamics/periodic_response.hpp"
-#include "engine/inflow/inflow_model.hpp"
+#include "engine/inflow/inflow.hpp"
 
 namespace rs::test {
 

@@ -11,7 +11,7 @@
 #include "engine/case/run_case.hpp"
 #include "engine/config/config_loader.hpp"
 #include "engine/dynamics/periodic_response.hpp"
-#include "engine/inflow/inflow_model.hpp"
+#include "engine/inflow/inflow.hpp"
 
 namespace {
 

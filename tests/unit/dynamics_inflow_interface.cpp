@@ -1,4 +1,4 @@
-// The inflow interface in the blade's periodic solve (engine/inflow/inflow_model.hpp).
+// The inflow interface in the blade's periodic solve (engine/inflow/inflow.hpp).
 // References: the interface's former evaluation (a central-difference azimuth rate, h = 1e-6, kept
 // here as a wrapper), and the loads map of the same revolution (an independent path to C_l and U).
 #include <gtest/gtest.h>
@@ -9,7 +9,7 @@
 
 #include "engine/config/config_loader.hpp"
 #include "engine/dynamics/periodic_response.hpp"
-#include "engine/inflow/inflow_model.hpp"
+#include "engine/inflow/inflow.hpp"
 #include "tests/support/fixed_controls_response.hpp"
 
 namespace {
@@ -18,9 +18,9 @@ using namespace rs::inflow;
 // A model's field with its azimuth rate taken by central difference, as the right-hand side did before
 // the interface had rates (the error of that rate: truncation ~ h^2 = 1e-12 relative, round-off
 // ~ 1e-16 / h = 1e-10 relative).
-class CentralDifferenceRate final : public InflowModel {
+class CentralDifferenceRate final : public Inflow {
  public:
-  explicit CentralDifferenceRate(std::unique_ptr<InflowModel> inner) : inner_(std::move(inner)) {}
+  explicit CentralDifferenceRate(std::unique_ptr<Inflow> inner) : inner_(std::move(inner)) {}
   int state_size() const override { return inner_->state_size(); }
   void initial_state(double CW, double* s) const override { inner_->initial_state(CW, s); }
   void state_from(const RevolutionRecord& r, double* s) const override { inner_->state_from(r, s); }
@@ -40,12 +40,12 @@ class CentralDifferenceRate final : public InflowModel {
   double lambda_induced_mean() const override { return inner_->lambda_induced_mean(); }
 
  private:
-  std::unique_ptr<InflowModel> inner_;
+  std::unique_ptr<Inflow> inner_;
   mutable std::vector<double> plus_, minus_, scratch_;
 };
 
 // Uniform inflow that also asks for the circulation and keeps the last record it was given.
-class RecordingInflow final : public InflowModel {
+class RecordingInflow final : public Inflow {
  public:
   RecordingInflow() : inner_(make_inflow(rs::InflowModel::uniform)) {}
   int state_size() const override { return 1; }
@@ -67,10 +67,10 @@ class RecordingInflow final : public InflowModel {
   mutable std::vector<double> stations, circulation;
 
  private:
-  std::unique_ptr<InflowModel> inner_;
+  std::unique_ptr<Inflow> inner_;
 };
 
-rs::dynamics::PeriodicResult respond(const rs::dynamics::RotorModel& m, InflowModel& inflow,
+rs::dynamics::PeriodicResult respond(const rs::dynamics::RotorModel& m, Inflow& inflow,
                                      rs::dynamics::LoadsMap* map = nullptr) {
   rs::dynamics::PeriodicSolver solver(m, inflow, 1e-7, 1e-9);
   const auto c = rs::test::mu30_controls();

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "engine/inflow/drees.hpp"
-#include "engine/inflow/inflow_model.hpp"
+#include "engine/inflow/inflow.hpp"
 #include "engine/inflow/linear_inflow.hpp"
 #include "engine/inflow/momentum.hpp"
 
@@ -56,19 +56,19 @@ TEST(Momentum, ZeroAndNegativeThrustAreSignPreserving) {
   EXPECT_THROW(solve_momentum_inflow(0.1, NAN, 0.005), std::invalid_argument);
 }
 
-// The induced field at stations r, psi (InflowModel::induced, batched).
+// The induced field at stations r, psi (Inflow::induced, batched).
 struct Field {
   std::vector<double> normal, rate, x, xr, y, yr;
   explicit Field(std::size_t n) : normal(n), rate(n), x(n), xr(n), y(n), yr(n) {}
   InducedVelocity out() { return {normal.data(), rate.data(), x.data(), xr.data(), y.data(), yr.data()}; }
 };
-double induced_at(const InflowModel& m, double r, double psi) {
+double induced_at(const Inflow& m, double r, double psi) {
   Field f(1);
   const double rr[1] = {r};
   m.induced(psi, rr, f.out());
   return f.normal[0];
 }
-void update(InflowModel& m, double mu, double alpha_R, double CT) {
+void update(Inflow& m, double mu, double alpha_R, double CT) {
   m.update({mu, alpha_R}, &CT);
 }
 

@@ -49,7 +49,7 @@ struct GeometryStep {
   int iterations = 0;   // relaxations so far
 };
 
-// Caller-owned, station-major outputs of InflowModel::induced (each of length r.size()). The in-plane
+// Caller-owned, station-major outputs of Inflow::induced (each of length r.size()). The in-plane
 // arrays are written only by a model with has_inplane().
 struct InducedVelocity {
   double* normal = nullptr;       // lambda_i, positive down
@@ -60,9 +60,9 @@ struct InducedVelocity {
   double* y_rate = nullptr;
 };
 
-class InflowModel {
+class Inflow {
  public:
-  virtual ~InflowModel() = default;
+  virtual ~Inflow() = default;
 
   // Size of the model's state (>= 1) and its value before any revolution (the thrust coefficient
   // taken as CW: a rotor starts carrying its weight).
@@ -97,6 +97,6 @@ struct WakeSetup;
 
 // A model in its pre-update state (zero inflow) of the configured kind. The free wake needs its setup
 // (engine/inflow/wake_setup.hpp; std::invalid_argument without one).
-std::unique_ptr<InflowModel> make_inflow(::rs::InflowModel kind, const WakeSetup* wake = nullptr);
+std::unique_ptr<Inflow> make_inflow(::rs::InflowModel kind, const WakeSetup* wake = nullptr);
 
 }  // namespace rs::inflow
