@@ -5,14 +5,18 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
+#include <vector>
 
 #include "engine/case/table_check.hpp"
 #include "engine/config/table_files.hpp"
 #include "results_schema/cube.hpp"
 #include "sweeps/cli/commands.hpp"
+#include "sweeps/cli/mpi_session.hpp"
 #include "sweeps/runner/run_outputs.hpp"
 #include "sweeps/runner/run_status.hpp"
+#include "sweeps/runner/shard_merge.hpp"
 #include "sweeps/runner/stop_signals.hpp"
 #include "sweeps/runner/sweep_runner.hpp"
 #include "sweeps/spec/plan.hpp"
@@ -57,7 +61,7 @@ struct RunArgs {
   std::string spec, cube, events;
   int threads = 0, retry = 0;
   double snapshot_s = runner::kDefaultSnapshotSeconds;
-  bool resume = false, rerun_failed = false;
+  bool resume = false, rerun_failed = false, mpi = false;
   std::string shard;
 };
 
@@ -87,6 +91,61 @@ std::string shard_cube_name(const std::string& cube, const sweep::ShardId& s) {
   return cube.substr(0, dot) + tag + cube.substr(dot);
 }
 
+namespace {
+
+void print_cube(const std::string& cube) {
+  std::printf("cube: %s\n", cube.c_str());
+  std::printf("open it with: python3 -c \"import xarray; print(xarray.open_dataset('%s'))\"\n", cube.c_str());
+}
+
+// `run --mpi` after the outputs are named (mpi_session.hpp): this rank's shard, then every rank's
+// status gathered, and rank 0's merge when all finished. Every rank ends with the same status; no
+// rank leaves a collective call early, whatever its run threw.
+void run_ranks(const sweep::Plan& plan, const runner::RunOptions& o, const MpiSession& mpi,
+               const std::string& merged, const std::string& cmdline) {
+  int status = 0;
+  std::string message;
+  try {
+    status = runner::run(plan, o);
+  } catch (const std::exception& e) {
+    status = 2;
+    message = e.what();
+  }
+  const int worst = mpi.max_over_ranks(status);
+  if (worst == 0) {
+    int merge_status = 0;
+    const std::string out = runner::resolve_output_path(merged);
+    if (mpi.rank() == 0) {
+      std::vector<std::string> shards;
+      for (int k = 0; k < mpi.size(); ++k)
+        shards.push_back(runner::resolve_output_path(shard_cube_name(merged, {k, mpi.size()})));
+      try {
+        const runner::MergeReport rep = runner::merge_shards(out, shards, {false, cmdline});
+        merge_status = rep.exit_status();
+        if (merge_status != 0) message = rep.text();
+      } catch (const std::exception& e) {
+        merge_status = 2;
+        message = std::string("merge: ") + e.what();
+      }
+    }
+    status = mpi.from_rank0(merge_status);
+    if (status == 0) {
+      if (mpi.rank() == 0) print_cube(out);
+      return;
+    }
+  } else {
+    status = worst;
+  }
+  if (status == runner::kExitInterrupted)
+    throw Exit(status, "interrupted: resubmit the same mpirun command with --resume");
+  throw Exit(status, !message.empty()
+                         ? "rank " + std::to_string(mpi.rank()) + ": " + message
+                         : "rank " + std::to_string(mpi.rank()) + ": another rank failed (status " +
+                               std::to_string(status) + "); its message is in the job's output");
+}
+
+}  // namespace
+
 void register_run_commands(CLI::App& app, int argc, char** argv) {
   auto a = std::make_shared<RunArgs>();
   std::string cmdline;
@@ -109,6 +168,9 @@ void register_run_commands(CLI::App& app, int argc, char** argv) {
       "--shard", a->shard,
       "run shard K/N of the plan (K = 0 .. N-1; balanced by the plan's cost estimate; its own "
       "cube, SPEC_OUTPUT.shard-K-of-N.h5 unless -o, and journal; join them with `rotorsweep merge`)");
+  run->add_flag("--mpi", a->mpi,
+                "under mpirun: rank K of N runs shard K/N into its shard cube beside the cube (-o or the "
+                "spec's output), then rank 0 merges them into it; --resume continues every shard");
   run->callback([a, cmdline] {
     const runner::StopSignals signals;  // from here on a stop signal is a stop (exit 10), not a death
     const bool builtin = a->spec.empty();
@@ -121,16 +183,35 @@ void register_run_commands(CLI::App& app, int argc, char** argv) {
     }
     runner::RunOptions o;
     if (!a->shard.empty()) {
+      if (a->mpi) throw Exit(2, "--mpi and --shard: under --mpi the ranks are the shards; give one of them");
       try {
         o.shard = sweep::parse_shard(a->shard);
       } catch (const std::invalid_argument& e) {
         throw Exit(2, e.what());
       }
     }
+    // Under --mpi every rank runs its shard beside the one cube the ranks then merge into.
+    const std::string merged = a->cube.empty() ? plan.spec.output : a->cube;
+    std::optional<MpiSession> mpi;
+    if (a->mpi) {
+      mpi.emplace();
+      o.shard = sweep::ShardId{mpi->rank(), mpi->size()};
+    }
     const std::string named = a->cube.empty() && o.shard ? shard_cube_name(plan.spec.output, *o.shard)
+                              : mpi                      ? shard_cube_name(a->cube, *o.shard)
                               : a->cube.empty()          ? plan.spec.output
                                                          : a->cube;
     o.cube = runner::resolve_output_path(named);
+    if (mpi) {
+      const std::string out = runner::resolve_output_path(merged);
+      if (std::filesystem::exists(out))
+        throw Exit(a->resume ? 0 : 2, a->resume
+                                          ? "'" + out + "' is the merged cube of this job: nothing to resume"
+                                          : "'" + out +
+                                                "' exists: the merged cube of an earlier --mpi run; "
+                                                "move it aside to run again");
+      if (!a->events.empty()) a->events = shard_cube_name(a->events, *o.shard);
+    }
     check_not_an_input(a->events, "--events", plan, builtin ? std::string() : a->spec);
     check_not_an_input(o.cube, "the cube", plan, builtin ? std::string() : a->spec);
     o.threads = a->threads;
@@ -141,6 +222,10 @@ void register_run_commands(CLI::App& app, int argc, char** argv) {
     o.snapshot_s = a->snapshot_s;
     o.cmdline = cmdline;
     int status = 0;
+    if (mpi) {
+      run_ranks(plan, o, *mpi, merged, cmdline);
+      return;
+    }
     try {
       status = runner::run(plan, o);
     } catch (const std::invalid_argument& e) {
