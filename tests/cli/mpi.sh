@@ -15,28 +15,13 @@ command -v mpirun >/dev/null || fail "mpirun is missing (scripts/setup installs 
 # As root (CI) OpenMPI needs to be told; oversubscribed: 3 ranks on 2 cores.
 MPIRUN=(mpirun --allow-run-as-root --oversubscribe)
 
-cat >long.toml <<TOML
-[sweep]
-name = "test-mpi"
-study = "baseline"
-[base]
-$(cheap_base)
-[axes]
-"flight.mu" = [0.15, 0.2, 0.25, 0.3, 2.0]
-"blade.torsion_frequency" = [3.17, 3.3, 3.5, 3.7, 3.9, 4.1]
-TOML
+. "$SRC/tests/support/long_sweep.sh"
+long_spec test-mpi >long.toml
 "$BIN" run long.toml --threads 2 -o one.h5 >/dev/null 2>&1 || fail "one-machine run exited $?"
 same() {
-  $PY - "$1" <<'PY' || fail "$1 differs from the one-machine cube"
-import sys
-import xarray as xr
-a, b = xr.open_dataset("one.h5", engine="h5netcdf"), xr.open_dataset(sys.argv[1], engine="h5netcdf")
-assert dict(a.sizes) == dict(b.sizes), (a.sizes, b.sizes)
-for v in a.data_vars:
-    if v != "wall_time_s":
-        assert a[v].equals(b[v]), v
-assert "merged_shards" in b.attrs, list(b.attrs)
-PY
+  same_values one.h5 "$1"
+  $PY -c "import sys, h5py; assert 'merged_shards' in h5py.File(sys.argv[1]).attrs" "$1" ||
+    fail "$1 does not list the shards it was merged from"
 }
 
 for P in 2 3; do

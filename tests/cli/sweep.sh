@@ -134,35 +134,15 @@ interrupt() {
   fail "$3: the run finished before $1 could stop it (10 tries)"
 }
 
-# The interrupted runs take a longer sweep than spec.toml: 30 cases of ~0.05 s, each mu one shared
-# prerequisite, an impossible mu among them. With 4-6 cases, under a loaded parallel ctest, the run
-# finished before a signal sent after its first commits could land (10 tries in a row).
-cat >long.toml <<TOML
-[sweep]
-name = "test-long"
-study = "baseline"
-[base]
-$(cheap_base)
-[axes]
-"flight.mu" = [0.15, 0.2, 0.25, 0.3, 2.0]
-"blade.torsion_frequency" = [3.17, 3.3, 3.5, 3.7, 3.9, 4.1]
-TOML
+# The interrupted runs take a longer sweep than spec.toml (tests/support/long_sweep.sh says why).
+. "$SRC/tests/support/long_sweep.sh"
+long_spec test-long >long.toml
 "$BIN" run long.toml --threads 2 -o long.h5 >/dev/null 2>&1 || fail "run long.toml exited $?"
-same_as_long() {
-  $PY - "$1" <<'PY' || fail "$1: the resumed cube differs from the uninterrupted one"
-import sys
-import xarray as xr
-a, b = xr.open_dataset("long.h5", engine="h5netcdf"), xr.open_dataset(sys.argv[1], engine="h5netcdf")
-for v in a.data_vars:
-    if v != "wall_time_s":
-        assert a[v].equals(b[v]), v
-PY
-}
 
 # Kill -9 in the middle (inside a prerequisite's cases), resume, compare with the uninterrupted run.
 interrupt KILL long.toml killed.h5 3 31
 "$BIN" run long.toml --threads 2 -o killed.h5 --resume >/dev/null 2>&1 || fail "resume exited $?"
-same_as_long killed.h5
+same_values long.h5 killed.h5
 
 # A walltime warning (SIGUSR1, as Slurm's --signal sends) stops the intake: in-flight cases are
 # committed, the exit status is 10, and --resume completes the cube, its failed cases included.
@@ -171,7 +151,7 @@ interrupt USR1 long.toml term.h5 2 31
 "$BIN" run long.toml -o term.h5 --resume >/dev/null 2>&1 || fail "resume after SIGUSR1 exited $?"
 "$BIN" inspect term.h5 >inspect.txt || fail "inspect exited $?"
 grep -q "ok 24 *failed 6" inspect.txt || fail "inspect: $(cat inspect.txt)"
-same_as_long term.h5
+same_values long.h5 term.h5
 
 # Shared prerequisites: a non-flight axis at two mu trims once per mu (two "prerequisite" events of
 # two cases each); the cases at the base torsion frequency are their prerequisite, bit for bit what the
