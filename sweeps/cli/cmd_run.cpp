@@ -204,6 +204,7 @@ void register_run_commands(CLI::App& app, int argc, char** argv) {
     o.cube = runner::resolve_output_path(named);
     if (mpi) {
       const std::string out = runner::resolve_output_path(merged);
+      check_not_an_input(out, "the cube", plan, builtin ? std::string() : a->spec);
       if (std::filesystem::exists(out))
         throw Exit(a->resume ? 0 : 2, a->resume
                                           ? "'" + out + "' is the merged cube of this job: nothing to resume"

@@ -2,7 +2,8 @@
 # `mpirun -n P rotorsweep run SPEC --mpi` (sweeps/cli/mpi_session.hpp): with 2 ranks, and 3 on these 2
 # cores (oversubscribed), the merged cube equals the one-machine cube value for value; a rank killed
 # with SIGKILL mid-run takes the job down, and the same command with --resume completes it to the same
-# values; --mpi with --shard, and a merged cube that already exists, are exit 2 naming the cause.
+# values; --mpi with --shard, a merged cube that already exists and a merged cube that is the spec
+# are exit 2 naming the cause.
 # References: the run-to-run identity of a case (a pure function of its configuration and its
 # prerequisite) and the one-machine run of the same spec.
 # Not in the sanitizer builds (they are built without MPI: sweeps/CMakeLists.txt).
@@ -57,6 +58,9 @@ same killed.h5
 "${MPIRUN[@]}" -n 2 "$BIN" run long.toml --mpi -o p2.h5 >again.out 2>again.err
 [ $? -eq 2 ] || fail "a second --mpi run onto a merged cube must be exit 2"
 grep -q "p2.h5' exists" again.err || fail "the refusal does not name the cube: $(cat again.err)"
+"${MPIRUN[@]}" -n 2 "$BIN" run long.toml --mpi -o long.toml >/dev/null 2>input.err
+[ $? -eq 2 ] || fail "--mpi merging into the spec itself must be exit 2"
+grep -q "is the spec of this run" input.err || fail "the refusal does not name the spec: $(cat input.err)"
 "$BIN" run long.toml --mpi --shard 0/2 >/dev/null 2>shard.err
 [ $? -eq 2 ] || fail "--mpi with --shard must be exit 2"
 grep -q -- "--mpi and --shard" shard.err || fail "the refusal does not say why: $(cat shard.err)"
