@@ -1,5 +1,7 @@
 #include "engine/inflow/filament_curvature.hpp"
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -9,26 +11,9 @@ namespace {
 
 constexpr double kInv4Pi = 0.25 / std::numbers::pi;
 
-struct Vec {
-  double x, y, z;
-};
+using Vec = Eigen::Vector3d;
 Vec at(const FilamentLine& l, std::size_t k) {
   return {l.x[k], l.y[k], l.z[k]};
-}
-Vec operator-(Vec a, Vec b) {
-  return {a.x - b.x, a.y - b.y, a.z - b.z};
-}
-Vec operator+(Vec a, Vec b) {
-  return {a.x + b.x, a.y + b.y, a.z + b.z};
-}
-Vec cross(Vec a, Vec b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-double dot(Vec a, Vec b) {
-  return a.x * b.x + a.y * b.y + a.z * b.z;
-}
-double norm(Vec a) {
-  return std::sqrt(dot(a, a));
 }
 
 // Rosenhead-Moore's delta that moves a thin ring at Saffman's speed for the core (header).
@@ -50,21 +35,21 @@ struct Replaced {
   double h;
   Vec du;
 };
-Replaced replace(kernels::VortexCore core, const FilamentLine& l, std::size_t s, Vec P) {
+Replaced replace(kernels::VortexCore core, const FilamentLine& l, std::size_t s, const Vec& P) {
   const Vec A = at(l, s), B = at(l, s + 1);
   const Vec r1 = P - A, r2 = P - B, r0 = B - A;
-  const Vec c = cross(r1, r2);
-  const double l2 = dot(r0, r0), c2 = dot(c, c);
+  const Vec c = r1.cross(r2);
+  const double l2 = r0.dot(r0), c2 = c.dot(c);
   const double d = moore_delta(core, l.core[s]), d2 = d * d;
   const double f = kInv4Pi *
-                   (dot(r0, r1) / std::sqrt(dot(r1, r1) + d2) - dot(r0, r2) / std::sqrt(dot(r2, r2) + d2)) /
+                   (r0.dot(r1) / std::sqrt(r1.dot(r1) + d2) - r0.dot(r2) / std::sqrt(r2.dot(r2) + d2)) /
                    (c2 + d2 * l2);
   double u = 0.0, v = 0.0, w = 0.0;
   const double one = 1.0;
   const kernels::SegmentSet seg{1,           l.x + s,     l.y + s, l.z + s,   l.x + s + 1,
                                 l.y + s + 1, l.z + s + 1, &one,    l.core + s};
-  kernels::induced_velocity_scalar(core, seg, {1, &P.x, &P.y, &P.z}, {&u, &v, &w});
-  return {std::sqrt(c2 / l2), {f * c.x - u, f * c.y - v, f * c.z - w}};
+  kernels::induced_velocity_scalar(core, seg, {1, &P.x(), &P.y(), &P.z()}, {&u, &v, &w});
+  return {std::sqrt(c2 / l2), f * c - Vec(u, v, w)};
 }
 
 }  // namespace
@@ -76,34 +61,33 @@ void add_curvature_induction(kernels::VortexCore core, const FilamentLine& line,
     const std::size_t k = first + n;
     if (k == 0 || k >= K) continue;
     const Vec P = at(line, k);
-    Vec du{0.0, 0.0, 0.0};
+    Vec du = Vec::Zero();
     // The arc through the point and its neighbours, in place of the two segments that meet there
     // (which induce nothing at their common end).
     const Vec a = P - at(line, k - 1), b = at(line, k + 1) - P;
-    const Vec ab = cross(a, b);
-    const double s = norm(ab), la = norm(a), lb = norm(b);
+    const Vec ab = a.cross(b);
+    const double s = ab.norm(), la = a.norm(), lb = b.norm();
     if (s > 0.0 && la > 0.0 && lb > 0.0) {
-      const double kappa = 2.0 * s / (la * lb * norm(a + b));
+      const double kappa = 2.0 * s / (la * lb * (a + b).norm());
       auto arc = [&](double chord) { return 2.0 / kappa * std::asin(std::min(1.0, 0.5 * kappa * chord)); };
       const double gamma = 0.5 * (line.gamma[k - 1] + line.gamma[k]);
       const double delta = moore_delta(core, 0.5 * (line.core[k - 1] + line.core[k]));
       const double m = gamma * kappa * 0.5 * kInv4Pi *
                        (arc_side(arc(la), kappa, delta) + arc_side(arc(lb), kappa, delta)) / s;
-      du = {m * ab.x, m * ab.y, m * ab.z};
+      du = m * ab;
     }
     // The near segments on either side, out to the first whose line passes beyond kFarCores radii.
     auto near = [&](std::size_t seg) {
       const Replaced r = replace(core, line, seg, P);
       if (!(r.h <= kFarCores * line.core[seg])) return false;
-      const double g = line.gamma[seg];
-      du = du + Vec{g * r.du.x, g * r.du.y, g * r.du.z};
+      du += line.gamma[seg] * r.du;
       return true;
     };
     std::size_t seg = k + 1;
     while (seg < K && near(seg)) ++seg;
     seg = k - 1;
     while (seg > 0 && near(seg - 1)) --seg;
-    u[n] += du.x, v[n] += du.y, w[n] += du.z;
+    u[n] += du.x(), v[n] += du.y(), w[n] += du.z();
   }
 }
 
